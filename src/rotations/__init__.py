@@ -1,0 +1,49 @@
+"""rotations: the small module of the course on 3-D rotations.
+
+Conventions (stated once, used everywhere):
+
+* Quaternions follow Hamilton (``i j = k``) and are written scalar first,
+  ``q = w + x i + y j + z k``; arrays of quaternions have shape ``(..., 4)``
+  ordered ``(w, x, y, z)``.  SciPy's ``Rotation`` is scalar *last* by
+  default: conversions to and from it are always explicit.
+* Rotations are active and act on column vectors of a right-handed frame:
+  ``v' = R @ v = q.rotate(v)``.
+* "First ``q1``, then ``q2``" is ``q2 * q1`` (and ``R2 @ R1``).
+* Euler sequences are spelt as in SciPy: upper case (``"ZYX"``) for
+  intrinsic rotations about the moving axes, lower case (``"zyx"``) for
+  extrinsic rotations about the fixed axes.
+* Angles are in radians.
+
+``import rotations`` loads NumPy only; SymPy and matplotlib are imported by
+the functions that need them.
+"""
+
+from .matrices import (
+    check_rotation_matrix,
+    is_rotation_matrix,
+    orthonormalize,
+    rodrigues,
+    rot_axis,
+    rot_x,
+    rot_y,
+    rot_z,
+    rotation_angle,
+    skew,
+)
+from .quaternion import Quaternion
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Quaternion",
+    "rot_x",
+    "rot_y",
+    "rot_z",
+    "rot_axis",
+    "rodrigues",
+    "skew",
+    "is_rotation_matrix",
+    "check_rotation_matrix",
+    "orthonormalize",
+    "rotation_angle",
+]
