@@ -18,6 +18,25 @@ Conventions (stated once, used everywhere):
 the functions that need them.
 """
 
+from .euler import (
+    SEQUENCES,
+    GimbalLockWarning,
+    euler_to_matrix,
+    euler_to_quaternion,
+    matrix_to_euler,
+    quaternion_to_euler,
+)
+from .interpolation import (
+    angular_distance,
+    euler_lerp,
+    lerp,
+    matrix_lerp,
+    nlerp,
+    piecewise_slerp,
+    slerp,
+    slerp_power,
+    squad,
+)
 from .matrices import (
     check_rotation_matrix,
     is_rotation_matrix,
@@ -36,6 +55,21 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Quaternion",
+    "SEQUENCES",
+    "GimbalLockWarning",
+    "euler_to_matrix",
+    "euler_to_quaternion",
+    "matrix_to_euler",
+    "quaternion_to_euler",
+    "lerp",
+    "nlerp",
+    "slerp",
+    "slerp_power",
+    "euler_lerp",
+    "matrix_lerp",
+    "piecewise_slerp",
+    "squad",
+    "angular_distance",
     "rot_x",
     "rot_y",
     "rot_z",

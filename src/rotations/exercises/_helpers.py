@@ -1,0 +1,132 @@
+"""Building blocks for exercise tests: compare, call, explain."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._backend import is_symbolic
+from ..quaternion import Quaternion
+
+
+class Mistake(Exception):
+    """Raised by an exercise test; its message is the verdict shown to the learner."""
+
+
+def describe_value(value):
+    """Short, readable text for a value in a verdict."""
+    if isinstance(value, Quaternion):
+        return str(value)
+    if isinstance(value, np.ndarray):
+        return np.array2string(value, precision=4, suppress_small=True, separator=", ")
+    if isinstance(value, (float, np.floating)):
+        return f"{float(value):.6g}"
+    if isinstance(value, np.integer):
+        return str(int(value))
+    text = repr(value) if not is_symbolic(value) else str(value)
+    return text if len(text) <= 120 else text[:117] + "..."
+
+
+def require_callable(answer, what="a function"):
+    """Refuse an answer that is not callable."""
+    if not callable(answer):
+        raise Mistake(
+            f"expected {what}, got {describe_value(answer)} "
+            f"(of type {type(answer).__name__})"
+        )
+
+
+def call(func, *args, what=None):
+    """Call the learner's function, turning its errors into a verdict.
+
+    ``NotImplementedError`` passes through (it means "not answered yet").
+    """
+    require_callable(func)
+    try:
+        return func(*args)
+    except NotImplementedError:
+        raise
+    except Mistake:
+        raise
+    except Exception as err:
+        shown = what or "{}({})".format(
+            getattr(func, "__name__", "your function"),
+            ", ".join(describe_value(a) for a in args),
+        )
+        raise Mistake(f"{shown} raised {type(err).__name__}: {err}") from None
+
+
+def _as_array(value):
+    if isinstance(value, Quaternion):
+        return value.as_array()
+    if is_symbolic(value):
+        return np.array(np.asarray(value.evalf() if hasattr(value, "evalf") else value),
+                        dtype=float)
+    return np.asarray(value, dtype=float)
+
+
+def expect_close(got, expected, context, atol=1e-9):
+    """Numbers, arrays or quaternions equal within ``atol``, else a :class:`Mistake`.
+
+    ``context`` says on which input, e.g. ``"slerp(q, r, 0.5)"``.
+    """
+    if isinstance(expected, Quaternion) and not isinstance(got, Quaternion):
+        raise Mistake(
+            f"{context} should be a Quaternion, got {describe_value(got)} "
+            f"(of type {type(got).__name__})"
+        )
+    try:
+        g, e = _as_array(got), _as_array(expected)
+    except (TypeError, ValueError):
+        raise Mistake(
+            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}, "
+            "which is not a number"
+        ) from None
+    if g.shape != e.shape:
+        raise Mistake(
+            f"{context}: expected shape {e.shape}, got shape {g.shape} "
+            f"({describe_value(got)})"
+        )
+    if np.any(np.isnan(g)) and not np.any(np.isnan(e)):
+        raise Mistake(
+            f"{context}: got NaN ({describe_value(got)}); expected {describe_value(expected)}"
+        )
+    if not np.allclose(g, e, atol=atol, rtol=0):
+        raise Mistake(
+            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}"
+        )
+
+
+def expect_same_rotation(got, expected, context, atol=1e-9):
+    """Quaternions equal up to sign (``q`` and ``-q`` are the same rotation)."""
+    if not isinstance(got, Quaternion):
+        raise Mistake(
+            f"{context} should be a Quaternion, got {describe_value(got)} "
+            f"(of type {type(got).__name__})"
+        )
+    g, e = got.as_array(), _as_array(expected)
+    if not (np.allclose(g, e, atol=atol, rtol=0) or np.allclose(g, -e, atol=atol, rtol=0)):
+        raise Mistake(
+            f"{context}: expected {describe_value(expected)} (or its negative), "
+            f"got {describe_value(got)}"
+        )
+
+
+def expect_symbolic_equal(got, expected, context):
+    """SymPy expressions or matrices equal after ``expand``/``simplify``."""
+    import sympy
+
+    try:
+        diff = sympy.sympify(got) - sympy.sympify(expected)
+    except (sympy.SympifyError, TypeError, ValueError):
+        raise Mistake(
+            f"{context}: expected an expression like {describe_value(expected)}, "
+            f"got {describe_value(got)}"
+        ) from None
+    if isinstance(diff, sympy.MatrixBase):
+        zero = diff.applyfunc(lambda e: sympy.simplify(sympy.expand(e))).is_zero_matrix
+    else:
+        zero = sympy.simplify(sympy.expand(diff)) == 0
+    if not zero:
+        raise Mistake(
+            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}"
+        )

@@ -1,0 +1,51 @@
+"""Exercises of notebook 00-start-here: a first taste of the checks."""
+
+from __future__ import annotations
+
+from ..quaternion import Quaternion
+from . import Mistake, call, exercise, expect_close
+
+NOTEBOOK = "00-start-here"
+
+
+@exercise(
+    "00-jk-product",
+    notebook=NOTEBOOK,
+    prompt="Compute the product j k with the Quaternion class.",
+    solution=Quaternion(0, 1, 0, 0),
+    mistakes=[
+        (Quaternion(0, -1, 0, 0), "k j"),
+        (Quaternion(0, 0, 0, 1), "expected i"),
+        ((0, 1, 0, 0), "should be a Quaternion"),
+    ],
+)
+def _jk(answer):
+    if not isinstance(answer, Quaternion):
+        raise Mistake(
+            f"the answer should be a Quaternion, got {answer!r} "
+            f"(of type {type(answer).__name__})"
+        )
+    if answer.allclose(Quaternion(0, -1, 0, 0)):
+        raise Mistake("you found -i, which is k j: the order of a product matters")
+    expect_close(answer, Quaternion(0, 1, 0, 0), "j * k (expected i)")
+
+
+def _conjugate(q):
+    return Quaternion(q.w, -q.x, -q.y, -q.z)
+
+
+@exercise(
+    "00-conjugate",
+    notebook=NOTEBOOK,
+    prompt="Write conjugate(q) returning w - x i - y j - z k, from q.w, q.x, q.y, q.z.",
+    solution=_conjugate,
+    mistakes=[
+        (lambda q: -q, "conjugate(1 + 2i + 3j + 4k)"),
+        (lambda q: q, "expected 1 - 2i - 3j - 4k"),
+        (lambda q: (q.w, -q.x, -q.y, -q.z), "should be a Quaternion"),
+        ("not a function", "expected a function"),
+    ],
+)
+def _conj(answer):
+    for q in (Quaternion(1, 2, 3, 4), Quaternion(-0.5, 0, 1.5, -2)):
+        expect_close(call(answer, q), Quaternion(q.w, -q.x, -q.y, -q.z), f"conjugate({q})")

@@ -1,0 +1,44 @@
+"""One call at the top of every notebook: ``from rotations.notebook import setup; setup()``.
+
+It makes the notebooks' outputs short and reproducible:
+
+* warnings print as ``GimbalLockWarning: message`` (no file path, which would
+  differ from machine to machine), every time they occur;
+* NumPy prints 4 decimals, no ``np.float64(...)`` wrappers (NumPy 2), and
+  tiny round-off as 0;
+* in IPython, errors shown on purpose print as ``ValueError: message``
+  without the stack of frames (``%xmode Minimal``);
+* SymPy, if asked, prints as LaTeX.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+__all__ = ["setup"]
+
+
+def _short_warning(message, category, filename, lineno, line=None):
+    return f"{category.__name__}: {message}\n"
+
+
+def setup(sympy_printing=True):
+    """Configure warnings, NumPy printing and IPython errors for the course."""
+    from .euler import GimbalLockWarning
+
+    warnings.formatwarning = _short_warning
+    warnings.simplefilter("always", GimbalLockWarning)
+    np.set_printoptions(precision=4, suppress=True, legacy="1.25")
+    try:
+        from IPython import get_ipython
+    except ImportError:  # plain Python: nothing more to do
+        return
+    ip = get_ipython()
+    if ip is not None:
+        ip.InteractiveTB.set_mode(mode="Minimal")
+        if sympy_printing:
+            import sympy
+
+            sympy.init_printing(use_latex="mathjax")
