@@ -181,7 +181,8 @@ def quaternion_to_euler(q, seq, lock_tol=LOCK_TOLERANCE):
         One of :data:`SEQUENCES`.
     lock_tol : float
         Distance (radians) of the middle angle to its singular values below
-        which the rotation is treated as a gimbal lock.
+        which the rotation is treated as a gimbal lock.  There the triple
+        returned reproduces the rotation to about ``lock_tol``.
 
     Returns
     -------

@@ -198,6 +198,20 @@ class Quaternion:
             return ()
         return np.broadcast_shapes(*(np.shape(c) for c in self.components))
 
+    def at(self, index):
+        """The quaternion(s) at ``index`` of a batch, e.g. ``s.at(0)`` or ``s.at(slice(1, None))``.
+
+        (Iterating over a quaternion yields its four components, so batch
+        entries are reached through this method rather than ``[]``.)
+        """
+        if not self.shape:
+            raise IndexError("a single quaternion is not a batch: it has no entries to index")
+        comps = np.broadcast_arrays(*(np.asarray(c) for c in self.components))
+        picked = [c[index] for c in comps]
+        if np.ndim(picked[0]) == 0:
+            picked = [float(c) for c in picked]
+        return Quaternion(*picked)
+
     @property
     def is_symbolic(self):
         """True if any component is a SymPy expression."""
@@ -448,7 +462,7 @@ class Quaternion:
                     "log of a negative real quaternion (a turn of 2*pi in 4-D) "
                     "has no unique axis"
                 )
-            with np.errstate(divide="ignore", invalid="ignore"):
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
                 s = np.where(nv == 0, 1.0 / np.where(w == 0, 1.0, w),
                              np.arctan2(nv, w) / np.where(nv == 0, 1.0, nv))
             ln_norm = np.log(np.asarray(self.norm2(), dtype=float)) / 2
@@ -653,6 +667,8 @@ def _algebraic(comps, fmt_scalar, fmt_term):
         if _is_zero(c):
             continue
         neg = bool(_negative(c))
+        if neg and unit == "" and is_symbolic(c) and _needs_parens(c):
+            neg = False  # a scalar sum prints as it is ("-" + "-a + b" was wrong)
         mag = -c if neg else c
         if unit == "":
             body = fmt_scalar(mag)
@@ -676,6 +692,9 @@ def _vector_components(v, name):
         if len(items) != 3:
             raise ValueError(f"{name} must have 3 components, got {len(items)}")
         return tuple(items)
+    if (isinstance(v, (list, tuple)) and len(v) == 3
+            and all(isinstance(c, numbers.Integral) and not isinstance(c, bool) for c in v)):
+        return tuple(int(c) for c in v)  # exact integers stay exact (SymPy angles)
     arr = np.asarray(v, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name} must have shape (3,) or (..., 3), got shape {arr.shape}")
