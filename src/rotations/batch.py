@@ -1,0 +1,837 @@
+"""Fast rotations on batches of quaternions stored in ``(N, 4)`` float64 arrays.
+
+This module is the fast counterpart of the textbook class
+:class:`rotations.Quaternion`: plain functions on NumPy arrays, written for
+speed, and tested against the textbook class and against SciPy.
+
+Conventions (the same throughout the course):
+
+* Hamilton's rules ``i**2 = j**2 = k**2 = i*j*k = -1``, hence ``i*j = k``.
+* Scalar first: a quaternion ``w + x i + y j + z k`` is the row
+  ``(w, x, y, z)``; a batch is an array of shape ``(N, 4)``.  SciPy's
+  ``Rotation`` is scalar *last* by default: convert explicitly, e.g.
+  ``Rotation.from_quat(q, scalar_first=True)`` or
+  ``Rotation.from_quat(q[:, [1, 2, 3, 0]])``.
+* Active rotations of column vectors in a right-handed frame:
+  ``rotate(q, v)`` is the vector part of ``q (0 + v) q*`` and equals
+  ``to_matrix(q) @ v``.
+* Composition: "first ``q1``, then ``q2``" is ``multiply(q2, q1)``.
+
+Every function accepts any array-like of real numbers (lists, integer
+arrays, non-contiguous views such as ``a[::2]``, Fortran-ordered arrays),
+computes in float64, and checks shapes: a wrong shape raises ``ValueError``
+stating the expected shape and the shape received.  Most functions also
+accept a single quaternion of shape ``(4,)``, broadcast against a batch.
+No function normalises its input unless it says so: the rotation formulas
+assume unit quaternions (use :func:`normalize` first).  NaN entries are not
+refused: they propagate to the rows of the result that depend on them.
+
+How it is fast (NumPy only, no compiled code of its own):
+
+* The Hamilton product uses the Cayley--Dickson form of a quaternion as a
+  pair of complex numbers (see the comment in :func:`multiply`): an
+  ``(N, 4)`` float64 array *is*, in memory, an ``(N, 2)`` complex128 array,
+  and the product needs 8 complex ufunc passes instead of 28 real ones.
+* Long batches are processed in blocks of :data:`BLOCK` rows with
+  preallocated temporaries and ``out=`` arguments, so the intermediate
+  arrays stay in the CPU cache instead of travelling to main memory.
+* A single quaternion applied to many vectors is first turned into a
+  matrix: applying a matrix (9 multiplications, 6 additions per vector) is
+  cheaper than ``q v q*``, and ``matmul`` does it at memory speed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "BLOCK",
+    "conjugate",
+    "from_matrix",
+    "multiply",
+    "normalize",
+    "rotate",
+    "slerp",
+    "to_matrix",
+]
+
+#: Rows per block: 8192 rows of 4 float64 are 256 KiB, so the few arrays of
+#: a block fit in a 512 KiB L2 cache.  Measured: 8-16 k rows are best,
+#: 1-2 k rows lose to the Python overhead per block, whole arrays to memory.
+BLOCK = 8192
+
+_F8 = np.float64
+_C16 = np.complex128
+_ORDER = "ordered (w, x, y, z)"
+
+# Below this ratio |q0 - q1| / |q0 + q1| the slerp angle is replaced by
+# 2e-150: sin(t * 2e-150) / sin(2e-150) is then exactly t in float64, the
+# limit of the slerp weights, and the error made is O(angle**2) < 1e-299.
+_TINY_RATIO = 1e-150
+
+
+# ----------------------------------------------------------------------
+# Argument checking
+# ----------------------------------------------------------------------
+def _real_array(a, name):
+    """``a`` as a float64 array, refusing complex, boolean and object data."""
+    arr = np.asarray(a)
+    if arr.dtype.kind not in "iuf":
+        hint = ""
+        if arr.dtype.kind == "O":
+            hint = " (for symbolic work use rotations.Quaternion)"
+        raise TypeError(
+            f"{name} must be an array of real numbers, got dtype {arr.dtype}{hint}"
+        )
+    return np.asarray(arr, dtype=_F8)
+
+
+def _quat(q, name):
+    """Check a quaternion argument: shape ``(4,)`` or ``(N, 4)``."""
+    q = _real_array(q, name)
+    if q.shape == (4,) or (q.ndim == 2 and q.shape[1] == 4):
+        return q
+    raise ValueError(
+        f"{name} must have shape (N, 4) or (4,), {_ORDER}, got {q.shape}"
+    )
+
+
+def _vec(v, name):
+    """Check a vector argument: shape ``(3,)`` or ``(N, 3)``."""
+    v = _real_array(v, name)
+    if v.shape == (3,) or (v.ndim == 2 and v.shape[1] == 3):
+        return v
+    raise ValueError(f"{name} must have shape (N, 3) or (3,), got {v.shape}")
+
+
+def _rows(args):
+    """The common number of rows N of the batch arguments, None if none is a batch.
+
+    ``args`` is a list of ``(name, array)``.  A quaternion or a vector is a
+    batch when it is 2-D; ``t`` (the only argument named so) when it is 1-D.
+    Single values are broadcast and do not count.
+    """
+    n, first = None, None
+    for name, a in args:
+        if a.ndim != (1 if name == "t" else 2):
+            continue
+        if n is None:
+            n, first = a.shape[0], (name, a.shape)
+        elif a.shape[0] != n:
+            raise ValueError(
+                f"{first[0]} and {name} must have the same number of rows N "
+                f"(or one of them be a single value), got shapes {first[1]} "
+                f"and {a.shape}"
+            )
+    return n
+
+
+def _out(out, shape):
+    """Check ``out`` (or allocate it): a writable float64 array of ``shape``."""
+    if out is None:
+        return np.empty(shape, dtype=_F8)
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"out must be a NumPy array, got {type(out).__name__}")
+    if out.shape != shape or out.dtype != _F8:
+        raise ValueError(
+            f"out must be a float64 array of shape {shape}, got a {out.dtype} "
+            f"array of shape {out.shape}"
+        )
+    if not out.flags.writeable:
+        raise ValueError("out must be writable, got a read-only array")
+    return out
+
+
+def _overlaps(out, *inputs):
+    """True if ``out`` may share memory with one of the inputs."""
+    return any(np.may_share_memory(out, a) for a in inputs)
+
+
+def _cview(block, buf):
+    """An ``(m, 4)`` float64 block as ``(m, 2)`` complex128, without copying.
+
+    Rows whose four entries are not adjacent in memory (a Fortran-ordered
+    array, a column slice with a step) are first copied into ``buf``.
+    """
+    if block.strides[1] != 8:
+        m = block.shape[0]
+        np.copyto(buf[:m], block)
+        block = buf[:m]
+    return block.view(_C16)
+
+
+def _scalar_pair(q):
+    """The Cayley--Dickson pair ``(w + x i, y + z i)`` of one quaternion."""
+    return complex(q[0], q[1]), complex(q[2], q[3])
+
+
+# ----------------------------------------------------------------------
+# Product, conjugate, normalisation
+# ----------------------------------------------------------------------
+def multiply(p, q, out=None):
+    """Hamilton product ``p * q`` of quaternions, row by row.
+
+    "First ``q``, then ``p``" is ``multiply(p, q)``.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (N, 4) or (4,)
+        Quaternions ordered ``(w, x, y, z)``; a single quaternion of shape
+        ``(4,)`` is broadcast against the rows of the other argument.
+    out : ndarray, shape (N, 4) or (4,), optional
+        Where to write the result (it may be ``p`` or ``q``).
+
+    Returns
+    -------
+    ndarray, shape (N, 4), or (4,) if both arguments are single
+        ``p[n] * q[n]`` for every row ``n``.
+
+    Notes
+    -----
+    Not normalised (the product of unit quaternions is a unit quaternion up
+    to rounding).  NaN entries give NaN rows.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotations import batch
+    >>> i, j = np.array([0., 1, 0, 0]), np.array([0., 0, 1, 0])
+    >>> batch.multiply(i, j)        # i j = k
+    array([0., 0., 0., 1.])
+    >>> batch.multiply(j, i)        # j i = -k
+    array([ 0.,  0.,  0., -1.])
+    >>> batch.multiply(np.array([[1., 0, 0, 0], [0, 1, 0, 0]]), j)
+    array([[0., 0., 1., 0.],
+           [0., 0., 0., 1.]])
+    """
+    p = _quat(p, "p")
+    q = _quat(q, "q")
+    n = _rows([("p", p), ("q", q)])
+    shape = (4,) if n is None else (n, 4)
+    out = _out(out, shape)
+    # Cayley--Dickson: since (y + z i) j = y j + z i j = y j + z k,
+    #     q = w + x i + y j + z k = (w + x i) + (y + z i) j = a + b j
+    # with complex a, b (in the plane 1, i).  Moving j past a complex number
+    # conjugates it: j (c0 + c1 i) = c0 j + c1 j i = c0 j - c1 k
+    # = (c0 - c1 i) j, i.e. j c = conj(c) j, and j j = -1.  Hence
+    #     (a + b j)(c + d j) = a c + a d j + b j c + b j d j
+    #                        = a c + a d j + b conj(c) j + b conj(d) j j
+    #                        = (a c - b conj(d)) + (a d + b conj(c)) j.
+    # A row (w, x, y, z) of float64 is, in memory, the pair (a, b) of
+    # complex128, so the product is 8 complex ufunc passes per block.
+    # (Checked against the 16-term textbook product in tests/test_batch.py.)
+    if n is None:
+        a, b = _scalar_pair(p)
+        c, d = _scalar_pair(q)
+        r0 = a * c - b * d.conjugate()
+        r1 = a * d + b * c.conjugate()
+        out[:] = (r0.real, r0.imag, r1.real, r1.imag)
+        return out
+    if _overlaps(out, p, q):
+        # Rows of out are written before all rows of p and q are read.
+        np.copyto(out, multiply(p, q))
+        return out
+
+    m0 = min(BLOCK, n)
+    u_buf = np.empty(m0, dtype=_C16)
+    v_buf = np.empty(m0, dtype=_C16)
+    p_buf = np.empty((m0, 4)) if p.ndim == 2 and p.strides[1] != 8 else None
+    q_buf = np.empty((m0, 4)) if q.ndim == 2 and q.strides[1] != 8 else None
+    direct = out.strides[1] == 8
+    o_buf = None if direct else np.empty((m0, 4))
+    if p.ndim == 1:
+        a, b = _scalar_pair(p)
+    if q.ndim == 1:
+        c, d = _scalar_pair(q)
+        c_bar, d_bar = c.conjugate(), d.conjugate()
+    mul, sub, add, conj = np.multiply, np.subtract, np.add, np.conjugate
+    for s in range(0, n, BLOCK):
+        e = min(s + BLOCK, n)
+        m = e - s
+        if p.ndim == 2:
+            P = _cview(p[s:e], p_buf)
+            a, b = P[:, 0], P[:, 1]
+        O = out[s:e].view(_C16) if direct else o_buf[:m].view(_C16)
+        o0, o1 = O[:, 0], O[:, 1]
+        u, v = u_buf[:m], v_buf[:m]
+        if q.ndim == 2:
+            Q = _cview(q[s:e], q_buf)
+            c, d = Q[:, 0], Q[:, 1]
+            conj(d, out=u)
+            mul(b, u, out=u)       # b conj(d)
+            conj(c, out=v)
+            mul(b, v, out=v)       # b conj(c)
+        else:
+            mul(b, d_bar, out=u)
+            mul(b, c_bar, out=v)
+        mul(a, c, out=o0)
+        sub(o0, u, out=o0)         # a c - b conj(d)
+        mul(a, d, out=o1)
+        add(o1, v, out=o1)         # a d + b conj(c)
+        if not direct:
+            np.copyto(out[s:e], o_buf[:m])
+    return out
+
+
+def conjugate(q, out=None):
+    """Quaternion conjugate ``q* = w - x i - y j - z k``, row by row.
+
+    For a unit quaternion the conjugate is the inverse: the opposite
+    rotation.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 4) or (4,)
+        Quaternions ordered ``(w, x, y, z)``.
+    out : ndarray, same shape as ``q``, optional
+        Where to write the result (it may be ``q``).
+
+    Returns
+    -------
+    ndarray, same shape as ``q``
+
+    Examples
+    --------
+    >>> from rotations import batch
+    >>> batch.conjugate([1., 2, 3, 4])
+    array([ 1., -2., -3., -4.])
+    """
+    q = _quat(q, "q")
+    out = _out(out, q.shape)
+    if q.ndim == 1:
+        out[:] = (q[0], -q[1], -q[2], -q[3])
+        return out
+    # In the pair form q = a + b j the conjugate is conj(a) - b j: two
+    # complex passes over the array instead of a (4,)-broadcast product.
+    if q.strides[1] == 8 and out.strides[1] == 8:
+        Q, O = q.view(_C16), out.view(_C16)
+        np.conjugate(Q[:, 0], out=O[:, 0])
+        np.negative(Q[:, 1], out=O[:, 1])
+    else:
+        np.copyto(out[:, 0], q[:, 0])
+        np.negative(q[:, 1:], out=out[:, 1:])
+    return out
+
+
+def _sum_squares(a, out):
+    """Row sums of squares of an ``(m, 4)`` block; ``a`` is overwritten."""
+    np.multiply(a, a, out=a)
+    np.add(a[:, 0], a[:, 1], out=out)
+    np.add(out, a[:, 2], out=out)
+    np.add(out, a[:, 3], out=out)
+    return out
+
+
+def _scale_rows(a, s, out):
+    """``out = a * s[:, None]`` for an ``(m, 4)`` block, fast.
+
+    A ``(m, 1)`` broadcast makes NumPy loop over rows of 4 entries; the
+    weights repeated 4 times make it one contiguous pass (measured about
+    2x faster including the repeat).
+    """
+    np.multiply(a, np.repeat(s, 4).reshape(-1, 4), out=out)
+    return out
+
+
+def normalize(q, out=None):
+    """Unit quaternions ``q / |q|``, row by row.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 4) or (4,)
+        Quaternions ordered ``(w, x, y, z)``, none of them zero.
+    out : ndarray, same shape as ``q``, optional
+        Where to write the result (it may be ``q``).
+
+    Returns
+    -------
+    ndarray, same shape as ``q``
+        Each row divided by its Euclidean norm.  Very small or very large
+        rows (norm below 1e-154 or above 1e154, where the squared norm
+        would underflow or overflow) are rescaled first, so they are
+        normalised accurately too.  A row containing NaN gives NaN, a row
+        containing an infinity gives NaN.
+
+    Raises
+    ------
+    ValueError
+        If a row is the zero quaternion, which has no direction; the
+        message names the (first) row.
+
+    Examples
+    --------
+    >>> from rotations import batch
+    >>> batch.normalize([[0., 3, 0, 4], [2, 0, 0, 0]])
+    array([[0. , 0.6, 0. , 0.8],
+           [1. , 0. , 0. , 0. ]])
+    """
+    q = _quat(q, "q")
+    out = _out(out, q.shape)
+    if q.ndim == 1:
+        np.copyto(out, normalize(q[None, :])[0])
+        return out
+    n = q.shape[0]
+    if _overlaps(out, q) and out is not q:
+        np.copyto(out, normalize(q))
+        return out
+    m0 = min(BLOCK, n)
+    sq_buf = np.empty((m0, 4))
+    scale_buf = np.empty(m0)
+    tiny, huge = np.finfo(_F8).tiny, np.finfo(_F8).max
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        for s in range(0, n, BLOCK):
+            e = min(s + BLOCK, n)
+            m = e - s
+            blk, sq, scale = q[s:e], sq_buf[:m], scale_buf[:m]
+            np.copyto(sq, blk)
+            _sum_squares(sq, scale)
+            # Rows whose squared norm is 0, subnormal or infinite (or NaN)
+            # are redone below, divided first by their largest entry.
+            bad = ~((scale >= tiny) & (scale <= huge))
+            np.sqrt(scale, out=scale)
+            np.divide(1.0, scale, out=scale)
+            if not bad.any():
+                _scale_rows(blk, scale, out[s:e])
+                continue
+            rows = np.flatnonzero(bad)
+            sub = blk[rows]
+            big = np.abs(sub).max(axis=1)
+            if np.any(big == 0):
+                first = s + int(rows[np.flatnonzero(big == 0)[0]])
+                count = int(np.count_nonzero(~np.any(q, axis=1)))
+                more = f" ({count} zero rows in all)" if count > 1 else ""
+                raise ValueError(
+                    f"row {first} of q is the zero quaternion, which has no "
+                    f"direction and cannot be normalised{more}"
+                )
+            sub /= big[:, None]
+            sub /= np.sqrt(np.einsum("ij,ij->i", sub, sub))[:, None]
+            _scale_rows(blk, scale, out[s:e])
+            out[s + rows] = sub
+    return out
+
+
+# ----------------------------------------------------------------------
+# Rotating vectors, matrices
+# ----------------------------------------------------------------------
+def _matrix_one(q):
+    """The 3x3 matrix of one unit quaternion (a ``(4,)`` array)."""
+    w, x, y, z = (float(c) for c in q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def rotate(q, v, out=None):
+    """Rotate vectors by unit quaternions: the vector part of ``q (0 + v) q*``.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 4) or (4,)
+        Unit quaternions ordered ``(w, x, y, z)`` (not normalised here).
+    v : array_like, shape (N, 3) or (3,)
+        The vectors.  Rows are paired: ``q[n]`` turns ``v[n]``; a single
+        quaternion turns every vector, a single vector is turned by every
+        quaternion.
+    out : ndarray, shape (N, 3) or (3,), optional
+        Where to write the result (it may be ``v``).
+
+    Returns
+    -------
+    ndarray, shape (N, 3), or (3,) if both arguments are single
+        The rotated vectors, ``to_matrix(q) @ v`` row by row.
+
+    Notes
+    -----
+    With ``u`` the vector part of ``q``, the pairwise formula is
+    ``v' = v + w t + u x t`` with ``t = 2 u x v`` (the expanded
+    ``q (0 + v) q*`` for a unit quaternion, 15 multiplications and 15
+    additions).  One quaternion applied to many vectors is first converted
+    to a matrix, then applied with ``matmul`` (9 multiplications and
+    6 additions per vector): matrices are the faster way to *apply* a
+    rotation, quaternions the faster way to *compose* them.  NaN entries
+    give NaN rows.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotations import batch
+    >>> quarter_z = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> np.round(batch.rotate(quarter_z, [[1., 0, 0], [0, 1, 0]]), 12) + 0.0
+    array([[ 0.,  1.,  0.],
+           [-1.,  0.,  0.]])
+    """
+    q = _quat(q, "q")
+    v = _vec(v, "v")
+    n = _rows([("q", q), ("v", v)])
+    shape = (3,) if n is None else (n, 3)
+    out = _out(out, shape)
+    if _overlaps(out, q, v):
+        np.copyto(out, rotate(q, v))
+        return out
+    if q.ndim == 1:
+        R = _matrix_one(q)
+        if v.ndim == 1:
+            np.copyto(out, R @ v)
+        else:
+            np.matmul(v, R.T, out=out)
+        return out
+    if v.ndim == 1:
+        v = np.broadcast_to(v, (n, 3))
+    m0 = min(BLOCK, n)
+    tmp = np.empty((8, m0))
+    mul, sub, add = np.multiply, np.subtract, np.add
+    for s in range(0, n, BLOCK):
+        e = min(s + BLOCK, n)
+        m = e - s
+        qb, vb, ob = q[s:e], v[s:e], out[s:e]
+        w, x, y, z = qb[:, 0], qb[:, 1], qb[:, 2], qb[:, 3]
+        v0, v1, v2 = vb[:, 0], vb[:, 1], vb[:, 2]
+        t0, t1, t2, a, b, x2, y2, z2 = tmp[:, :m]
+        mul(x, 2.0, out=x2)
+        mul(y, 2.0, out=y2)
+        mul(z, 2.0, out=z2)
+        # t = 2 u x v
+        mul(y2, v2, out=t0)
+        mul(z2, v1, out=a)
+        sub(t0, a, out=t0)
+        mul(z2, v0, out=t1)
+        mul(x2, v2, out=a)
+        sub(t1, a, out=t1)
+        mul(x2, v1, out=t2)
+        mul(y2, v0, out=a)
+        sub(t2, a, out=t2)
+        # v' = v + w t + u x t, one component at a time: component k of
+        # v is read before component k of out is written, so the order
+        # is safe even for out = v (which is, however, routed above).
+        mul(y, t2, out=a)
+        mul(z, t1, out=b)
+        sub(a, b, out=a)
+        mul(w, t0, out=b)
+        add(a, b, out=a)
+        add(a, v0, out=ob[:, 0])
+        mul(z, t0, out=a)
+        mul(x, t2, out=b)
+        sub(a, b, out=a)
+        mul(w, t1, out=b)
+        add(a, b, out=a)
+        add(a, v1, out=ob[:, 1])
+        mul(x, t1, out=a)
+        mul(y, t0, out=b)
+        sub(a, b, out=a)
+        mul(w, t2, out=b)
+        add(a, b, out=a)
+        add(a, v2, out=ob[:, 2])
+    return out
+
+
+def to_matrix(q, out=None):
+    """Rotation matrices of unit quaternions, ``R @ v == rotate(q, v)``.
+
+    Parameters
+    ----------
+    q : array_like, shape (N, 4) or (4,)
+        Unit quaternions ordered ``(w, x, y, z)`` (not normalised here: the
+        diagonal is written ``1 - 2 (y**2 + z**2)``..., which assumes
+        ``|q| = 1``).
+    out : ndarray, shape (N, 3, 3) or (3, 3), optional
+        Where to write the result.
+
+    Returns
+    -------
+    ndarray, shape (N, 3, 3), or (3, 3) for a single quaternion
+
+    Notes
+    -----
+    ``q`` and ``-q`` give the same matrix.  NaN entries give NaN matrices.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotations import batch
+    >>> quarter_z = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> np.round(batch.to_matrix(quarter_z), 12) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    """
+    q = _quat(q, "q")
+    if q.ndim == 1:
+        out = _out(out, (3, 3))
+        np.copyto(out, _matrix_one(q))
+        return out
+    n = q.shape[0]
+    out = _out(out, (n, 3, 3))
+    if _overlaps(out, q):
+        np.copyto(out, to_matrix(q))
+        return out
+    m0 = min(BLOCK, n)
+    tmp = np.empty((12, m0))
+    mul, sub, add = np.multiply, np.subtract, np.add
+    for s in range(0, n, BLOCK):
+        e = min(s + BLOCK, n)
+        m = e - s
+        qb, R = q[s:e], out[s:e]
+        w, x, y, z = qb[:, 0], qb[:, 1], qb[:, 2], qb[:, 3]
+        x2, y2, z2, xx, yy, zz, xy, xz, yz, wx, wy, wz = tmp[:, :m]
+        mul(x, 2.0, out=x2)
+        mul(y, 2.0, out=y2)
+        mul(z, 2.0, out=z2)
+        mul(x, x2, out=xx)
+        mul(y, y2, out=yy)
+        mul(z, z2, out=zz)
+        mul(x, y2, out=xy)
+        mul(x, z2, out=xz)
+        mul(y, z2, out=yz)
+        mul(w, x2, out=wx)
+        mul(w, y2, out=wy)
+        mul(w, z2, out=wz)
+        add(yy, zz, out=x2)
+        sub(1.0, x2, out=R[:, 0, 0])
+        add(xx, zz, out=y2)
+        sub(1.0, y2, out=R[:, 1, 1])
+        add(xx, yy, out=z2)
+        sub(1.0, z2, out=R[:, 2, 2])
+        sub(xy, wz, out=R[:, 0, 1])
+        add(xy, wz, out=R[:, 1, 0])
+        add(xz, wy, out=R[:, 0, 2])
+        sub(xz, wy, out=R[:, 2, 0])
+        sub(yz, wx, out=R[:, 1, 2])
+        add(yz, wx, out=R[:, 2, 1])
+    return out
+
+
+def from_matrix(R, tol=1e-6):
+    """Unit quaternions (``w >= 0``) of rotation matrices.
+
+    Parameters
+    ----------
+    R : array_like, shape (N, 3, 3) or (3, 3)
+        Rotation matrices acting on column vectors.
+    tol : float or None, optional
+        Largest accepted entry of ``|R^T R - I|``; matrices with
+        determinant below 0 (reflections) are refused too.  ``None`` skips
+        the check (faster; the result is then the quaternion of a nearby
+        rotation for a nearly orthonormal ``R``, meaningless otherwise).
+
+    Returns
+    -------
+    ndarray, shape (N, 4), or (4,) for a single matrix
+        Ordered ``(w, x, y, z)``, ``w >= 0``.  For a half turn (``w = 0``)
+        the largest of ``|x|, |y|, |z|`` is taken positive.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` has the wrong shape, or (unless ``tol`` is None) a matrix
+        is not a rotation; the message names the worst matrix.
+
+    Notes
+    -----
+    Shepperd's method (Shepperd 1978; Markley 2008, "Unit quaternion from
+    rotation matrix", J. Guidance Control Dyn. 31(2)): ``4 w**2 = 1 + tr R``
+    and ``4 x**2 = 1 + 2 R[0, 0] - tr R``..., so the largest of
+    ``tr R, R[0, 0], R[1, 1], R[2, 2]`` tells which component is largest.
+    That component (at least 1/2) is computed from the diagonal and the
+    three others from sums and differences of symmetric off-diagonal
+    entries, so there is no cancellation and half turns (``w = 0``, where
+    the trace formula alone fails) are exact.  NaN entries give NaN rows.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotations import batch
+    >>> batch.from_matrix(np.diag([1., -1, -1]))   # half turn about x
+    array([0., 1., 0., 0.])
+    """
+    M = _real_array(R, "R")
+    if M.shape[-2:] != (3, 3) or M.ndim not in (2, 3):
+        raise ValueError(f"R must have shape (N, 3, 3) or (3, 3), got {M.shape}")
+    single = M.ndim == 2
+    if single:
+        M = M[None]
+    if tol is not None:
+        _check_rotations(M, tol, single)
+    r00, r11, r22 = M[:, 0, 0], M[:, 1, 1], M[:, 2, 2]
+    tr = r00 + r11 + r22
+    choice = np.argmax(np.stack([tr, r00, r11, r22], axis=1), axis=1)
+    d21 = M[:, 2, 1] - M[:, 1, 2]
+    d02 = M[:, 0, 2] - M[:, 2, 0]
+    d10 = M[:, 1, 0] - M[:, 0, 1]
+    s21 = M[:, 2, 1] + M[:, 1, 2]
+    s02 = M[:, 0, 2] + M[:, 2, 0]
+    s10 = M[:, 1, 0] + M[:, 0, 1]
+    # Four times q, times the chosen component (4 w q, 4 x q, 4 y q, 4 z q).
+    cases = (
+        (1 + tr, d21, d02, d10),
+        (d21, 1 + r00 - r11 - r22, s10, s02),
+        (d02, s10, 1 - r00 + r11 - r22, s21),
+        (d10, s02, s21, 1 - r00 - r11 + r22),
+    )
+    q = np.empty((M.shape[0], 4))
+    for k, comps in enumerate(cases):
+        rows = choice == k
+        if rows.any():
+            for j, c in enumerate(comps):
+                q[rows, j] = c[rows]
+    q /= np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
+    q[q[:, 0] < 0] *= -1.0
+    return q[0] if single else q
+
+
+def _check_rotations(M, tol, single):
+    """Refuse matrices that are not rotations within ``tol``."""
+
+    def name(i):
+        return "R" if single else f"R[{i}]"
+
+    G = np.einsum("nki,nkj->nij", M, M)
+    G -= np.eye(3)
+    err = np.abs(G).max(axis=(1, 2))
+    with np.errstate(invalid="ignore"):
+        bad = err > tol
+    if bad.any():
+        i = int(np.nanargmax(np.where(np.isnan(err), -np.inf, err)))
+        raise ValueError(
+            f"{name(i)} is not a rotation matrix: R^T R differs from the identity "
+            f"by {err[i]:.3g} (tolerance {tol:g}); use "
+            f"rotations.orthonormalize first, or pass tol=None"
+        )
+    # det = c0 . (c1 x c2) with the columns c0, c1, c2.
+    c0, c1, c2 = M[:, :, 0], M[:, :, 1], M[:, :, 2]
+    det = np.einsum("ij,ij->i", c0, np.cross(c1, c2))
+    if np.any(det < 0):
+        i = int(np.argmin(det))
+        raise ValueError(
+            f"{name(i)} is not a rotation matrix: det = {det[i]:.3g} is negative, "
+            f"a reflection (a rotation has det = +1)"
+        )
+
+
+# ----------------------------------------------------------------------
+# Interpolation
+# ----------------------------------------------------------------------
+def slerp(q0, q1, t, out=None):
+    """Spherical linear interpolation between unit quaternions, row by row.
+
+    ``slerp(q0, q1, 0) = q0`` and ``slerp(q0, q1, 1) = +-q1``; in between,
+    the rotation turns at constant angular speed along the shortest path.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (N, 4) or (4,)
+        Unit quaternions ordered ``(w, x, y, z)`` (not normalised here).
+        Rows are paired; a single quaternion is broadcast.
+    t : float or array_like, shape (N,)
+        Interpolation parameter, one per row or one for all rows; values
+        outside ``[0, 1]`` extrapolate along the same great circle.
+    out : ndarray, shape (N, 4) or (4,), optional
+        Where to write the result.
+
+    Returns
+    -------
+    ndarray, shape (N, 4), or (4,) if all arguments are single
+        ``(sin((1 - t) theta) q0 + sin(t theta) q1') / sin(theta)`` where
+        ``q1' = +-q1`` is the sign of ``q1`` nearer to ``q0`` (the shortest
+        path: ``q1`` and ``-q1`` are the same rotation) and ``theta`` the
+        4-D angle between ``q0`` and ``q1'``, half the 3-D rotation angle
+        between the two orientations.  At ``t = 1`` the result is ``q1'``,
+        which may be ``-q1``.
+
+    Notes
+    -----
+    The angle is computed as ``theta = 2 atan(|q0 - q1'| / |q0 + q1'|)``,
+    accurate for tiny and for large angles (``arccos(q0 . q1)`` loses half
+    the digits near 0), and ``q0 . q1 < 0`` is detected as
+    ``|q0 - q1| > |q0 + q1|``.  The weights ``sin(t theta) / sin(theta)``
+    are exact in float64 down to theta of order 1e-300; ``theta = 0``
+    (``q0 = +-q1``) is replaced by 2e-150, where the weights are exactly
+    ``1 - t`` and ``t``: no 0/0 and no NaN.  Two zero quaternions, or NaN
+    entries, give NaN rows.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from rotations import batch
+    >>> identity = [1., 0, 0, 0]
+    >>> half_z = [0., 0, 0, 1]              # half turn about z
+    >>> np.round(batch.slerp(identity, half_z, [0, 0.5, 1]), 12)
+    array([[1.        , 0.        , 0.        , 0.        ],
+           [0.70710678, 0.        , 0.        , 0.70710678],
+           [0.        , 0.        , 0.        , 1.        ]])
+    """
+    q0 = _quat(q0, "q0")
+    q1 = _quat(q1, "q1")
+    t = _real_array(t, "t")
+    if t.ndim > 1:
+        raise ValueError(f"t must be a number or have shape (N,), got {t.shape}")
+    n = _rows([("q0", q0), ("q1", q1), ("t", t)])
+    shape = (4,) if n is None else (n, 4)
+    out = _out(out, shape)
+    if n is None:
+        np.copyto(out, slerp(q0[None], q1[None], t[None])[0])
+        return out
+    if _overlaps(out, q0, q1, t):
+        np.copyto(out, slerp(q0, q1, t))
+        return out
+    if q0.ndim == 1:
+        q0 = np.broadcast_to(q0, (n, 4))
+    if q1.ndim == 1:
+        q1 = np.broadcast_to(q1, (n, 4))
+    scalar_t = t.ndim == 0
+    if scalar_t:
+        two_t, two_1mt = 2.0 * float(t), 2.0 - 2.0 * float(t)
+    m0 = min(BLOCK, n)
+    D_buf = np.empty((m0, 4))
+    S_buf = np.empty((m0, 4))
+    tmp = np.empty((4, m0))
+    A_buf = np.empty((2, m0))
+    flip_buf = np.empty(m0, dtype=bool)
+    mul, add, sub, div = np.multiply, np.add, np.subtract, np.divide
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for s in range(0, n, BLOCK):
+            e = min(s + BLOCK, n)
+            m = e - s
+            a, b, ob = q0[s:e], q1[s:e], out[s:e]
+            D, S = D_buf[:m], S_buf[:m]
+            d2, s2, r, k = tmp[:, :m]
+            A = A_buf[:, :m]
+            flip = flip_buf[:m]
+            sub(a, b, out=D)
+            add(a, b, out=S)
+            _sum_squares(D, d2)            # |q0 - q1|^2
+            _sum_squares(S, s2)            # |q0 + q1|^2
+            np.greater(d2, s2, out=flip)   # q0 . q1 < 0: use -q1
+            # r = tan(theta / 2) = |q0 - q1'| / |q0 + q1'| <= 1
+            np.minimum(d2, s2, out=r)
+            np.maximum(d2, s2, out=k)
+            div(r, k, out=r)
+            np.sqrt(r, out=r)
+            np.maximum(r, _TINY_RATIO, out=r)
+            # 1 / sin(theta) = (1 + r^2) / (2 r)
+            mul(r, r, out=k)
+            add(k, 1.0, out=k)
+            div(k, r, out=k)
+            mul(k, 0.5, out=k)
+            np.arctan(r, out=r)            # theta / 2
+            if scalar_t:
+                mul(r, two_1mt, out=A[0])
+                mul(r, two_t, out=A[1])
+            else:
+                tb = t[s:e]
+                mul(tb, -2.0, out=A[0])
+                add(A[0], 2.0, out=A[0])
+                mul(A[0], r, out=A[0])     # (1 - t) theta
+                mul(tb, 2.0, out=A[1])
+                mul(A[1], r, out=A[1])     # t theta
+            np.sin(A, out=A)
+            mul(A, k, out=A)               # the two weights
+            np.negative(A[1], out=A[1], where=flip)
+            _scale_rows(a, A[0], ob)
+            _scale_rows(b, A[1], D)
+            add(ob, D, out=ob)
+    return out
