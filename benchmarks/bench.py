@@ -159,10 +159,13 @@ def candidates(n, rng):
 # ----------------------------------------------------------------------
 def loops_for(fn):
     """Warm ``fn`` up and choose how many calls make one measurement."""
-    fn()
     start = time.perf_counter()
     fn()
     once = time.perf_counter() - start
+    if once < MIN_MEASURE:  # fast: time a second, warm call
+        start = time.perf_counter()
+        fn()
+        once = time.perf_counter() - start
     return max(1, math.ceil(MIN_MEASURE / max(once, 1e-9)))
 
 

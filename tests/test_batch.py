@@ -342,6 +342,31 @@ def test_from_matrix_refuses_non_rotations():
     assert batch.from_matrix(2 * np.eye(3), tol=None).shape == (4,)
 
 
+def test_from_matrix_names_the_first_bad_matrix_of_a_long_batch():
+    R = np.tile(np.eye(3), (3 * batch.BLOCK, 1, 1))
+    R[batch.BLOCK + 5] *= 1.001
+    R[2 * batch.BLOCK + 1, 2, 2] = -1.0
+    with pytest.raises(ValueError, match=rf"^R\[{batch.BLOCK + 5}\] is not a rotation matrix: "
+                                         r"R\^T R differs from the identity by 0.002 "):
+        batch.from_matrix(R)
+    R[batch.BLOCK + 5] = np.eye(3)
+    with pytest.raises(ValueError, match=rf"^R\[{2 * batch.BLOCK + 1}\] is not a rotation "
+                                         r"matrix: det = -1 is negative"):
+        batch.from_matrix(R)
+
+
+def test_from_matrix_non_finite_entries():
+    R = np.stack([np.eye(3)] * 3)
+    R[1, 0, 2] = np.nan
+    with pytest.raises(ValueError, match=r"^R\[1\] has NaN or infinite entries"):
+        batch.from_matrix(R)
+    with pytest.raises(ValueError, match=r"^R has NaN or infinite entries"):
+        batch.from_matrix(np.diag([1.0, np.inf, 1.0]))
+    q = batch.from_matrix(R, tol=None)               # unchecked: NaN row
+    assert np.isnan(q[1]).all()
+    np.testing.assert_array_equal(q[[0, 2]], [[1.0, 0, 0, 0]] * 2)
+
+
 # ----------------------------------------------------------------------
 # Slerp
 # ----------------------------------------------------------------------
@@ -518,6 +543,7 @@ def test_out_arguments():
         (batch.rotate, (p, v), (6, 3)),
         (batch.rotate, (p[0], v), (6, 3)),
         (batch.to_matrix, (p,), (6, 3, 3)),
+        (batch.from_matrix, (batch.to_matrix(p),), (6, 4)),
         (batch.slerp, (p, q, t), (6, 4)),
     ]
     for f, args, shape in cases:

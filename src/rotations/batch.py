@@ -605,7 +605,7 @@ def to_matrix(q, out=None):
     return out
 
 
-def from_matrix(R, tol=1e-6):
+def from_matrix(R, tol=1e-6, out=None):
     """Unit quaternions (``w >= 0``) of rotation matrices.
 
     Parameters
@@ -613,10 +613,14 @@ def from_matrix(R, tol=1e-6):
     R : array_like, shape (N, 3, 3) or (3, 3)
         Rotation matrices acting on column vectors.
     tol : float or None, optional
-        Largest accepted entry of ``|R^T R - I|``; matrices with
-        determinant below 0 (reflections) are refused too.  ``None`` skips
-        the check (faster; the result is then the quaternion of a nearby
-        rotation for a nearly orthonormal ``R``, meaningless otherwise).
+        Largest accepted entry of ``|R^T R - I|``; matrices with a negative
+        determinant (reflections) and matrices with NaN or infinite entries
+        are refused too.  ``None`` skips the check (about twice as fast;
+        the result is then the quaternion of a nearby rotation for a nearly
+        orthonormal ``R``, meaningless otherwise, and NaN entries give NaN
+        rows).
+    out : ndarray, shape (N, 4) or (4,), optional
+        Where to write the result.
 
     Returns
     -------
@@ -628,18 +632,20 @@ def from_matrix(R, tol=1e-6):
     ------
     ValueError
         If ``R`` has the wrong shape, or (unless ``tol`` is None) a matrix
-        is not a rotation; the message names the worst matrix.
+        is not a rotation; the message names the first such matrix.
 
     Notes
     -----
-    Shepperd's method (Shepperd 1978; Markley 2008, "Unit quaternion from
-    rotation matrix", J. Guidance Control Dyn. 31(2)): ``4 w**2 = 1 + tr R``
-    and ``4 x**2 = 1 + 2 R[0, 0] - tr R``..., so the largest of
-    ``tr R, R[0, 0], R[1, 1], R[2, 2]`` tells which component is largest.
-    That component (at least 1/2) is computed from the diagonal and the
-    three others from sums and differences of symmetric off-diagonal
-    entries, so there is no cancellation and half turns (``w = 0``, where
-    the trace formula alone fails) are exact.  NaN entries give NaN rows.
+    Shepperd's method (Shepperd 1978, J. Guidance Control 1(3); Markley
+    2008, "Unit quaternion from rotation matrix", J. Guidance Control Dyn.
+    31(2)).  The symmetric matrix ``C = 4 q q^T`` can be read off ``R``:
+    its diagonal is ``(1 + tr R, 1 + R00 - R11 - R22, 1 - R00 + R11 - R22,
+    1 - R00 - R11 + R22)`` and its other entries are the sums and
+    differences of symmetric entries of ``R`` (``C01 = R21 - R12``,
+    ``C12 = R10 + R01``...).  Each row of ``C`` is ``4 q_k q``; the row of
+    the largest diagonal entry (the largest of ``tr R, R00, R11, R22``,
+    hence of ``|q_k|``, at least 1/2) is normalised.  No cancellation, and
+    half turns (``w = 0``, where the trace formula alone fails) are exact.
 
     Examples
     --------
@@ -652,63 +658,156 @@ def from_matrix(R, tol=1e-6):
     if M.shape[-2:] != (3, 3) or M.ndim not in (2, 3):
         raise ValueError(f"R must have shape (N, 3, 3) or (3, 3), got {M.shape}")
     single = M.ndim == 2
-    if single:
-        M = M[None]
-    if tol is not None:
-        _check_rotations(M, tol, single)
-    r00, r11, r22 = M[:, 0, 0], M[:, 1, 1], M[:, 2, 2]
-    tr = r00 + r11 + r22
-    choice = np.argmax(np.stack([tr, r00, r11, r22], axis=1), axis=1)
-    d21 = M[:, 2, 1] - M[:, 1, 2]
-    d02 = M[:, 0, 2] - M[:, 2, 0]
-    d10 = M[:, 1, 0] - M[:, 0, 1]
-    s21 = M[:, 2, 1] + M[:, 1, 2]
-    s02 = M[:, 0, 2] + M[:, 2, 0]
-    s10 = M[:, 1, 0] + M[:, 0, 1]
-    # Four times q, times the chosen component (4 w q, 4 x q, 4 y q, 4 z q).
-    cases = (
-        (1 + tr, d21, d02, d10),
-        (d21, 1 + r00 - r11 - r22, s10, s02),
-        (d02, s10, 1 - r00 + r11 - r22, s21),
-        (d10, s02, s21, 1 - r00 - r11 + r22),
-    )
-    q = np.empty((M.shape[0], 4))
-    for k, comps in enumerate(cases):
-        rows = choice == k
-        if rows.any():
-            for j, c in enumerate(comps):
-                q[rows, j] = c[rows]
-    q /= np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
-    q[q[:, 0] < 0] *= -1.0
-    return q[0] if single else q
+    out = _out(out, (4,) if single else (M.shape[0], 4))
+    if single or _overlaps(out, M):
+        np.copyto(out, _from_matrix(M.reshape(-1, 3, 3), tol, single=single))
+    else:
+        _from_matrix(M, tol, out)
+    return out
 
 
-def _check_rotations(M, tol, single):
-    """Refuse matrices that are not rotations within ``tol``."""
+def _from_matrix(M, tol, out=None, single=False):
+    """:func:`from_matrix` on a checked ``(N, 3, 3)`` float64 array."""
+    n = M.shape[0]
+    if out is None:
+        out = np.empty((n, 4))
+    m0 = min(BLOCK, n)
+    # Structure of arrays: row 3 i + j of S holds the entries R[:, i, j] of
+    # a block, so every operation below runs on contiguous rows in cache.
+    S_buf = np.empty((9, m0))
+    C_buf = np.empty((4, 4, m0))
+    G_buf = np.empty((4, m0))
+    T_buf = np.empty((6, m0))
+    B_buf = np.empty((5, m0), dtype=bool)
+    mul, add, sub = np.multiply, np.add, np.subtract
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for s in range(0, n, BLOCK):
+            e = min(s + BLOCK, n)
+            m = e - s
+            S, C, G = S_buf[:, :m], C_buf[:, :, :m], G_buf[:, :m]
+            T, B = T_buf[:, :m], B_buf[:, :m]
+            np.copyto(S, M[s:e].reshape(m, 9).T)
+            if tol is not None:
+                _check_block(S, T, s, tol, single)
+            r00, r01, r02, r10, r11, r12, r20, r21, r22 = S
+            tr = T[0]
+            add(r00, r11, out=tr)
+            add(tr, r22, out=tr)
+            # The diagonal of C, written as in the textbook class.
+            add(tr, 1.0, out=C[0, 0])
+            add(r00, 1.0, out=C[1, 1])
+            sub(C[1, 1], r11, out=C[1, 1])
+            sub(C[1, 1], r22, out=C[1, 1])
+            sub(1.0, r00, out=C[2, 2])
+            add(C[2, 2], r11, out=C[2, 2])
+            sub(C[2, 2], r22, out=C[2, 2])
+            sub(1.0, r00, out=C[3, 3])
+            sub(C[3, 3], r11, out=C[3, 3])
+            add(C[3, 3], r22, out=C[3, 3])
+            sub(r21, r12, out=C[0, 1])
+            sub(r02, r20, out=C[0, 2])
+            sub(r10, r01, out=C[0, 3])
+            add(r10, r01, out=C[1, 2])
+            add(r02, r20, out=C[1, 3])
+            add(r21, r12, out=C[2, 3])
+            for i, j in ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)):
+                np.copyto(C[j, i], C[i, j])
+            # One-hot weights of the first largest of (tr, R00, R11, R22):
+            # B[k] is first "R_kk beats every candidate before it", then
+            # "candidate k wins".  B[4] is a scratch row.
+            best = T[1]
+            np.greater(r00, tr, out=B[1])
+            np.maximum(r00, tr, out=best)
+            np.greater(r11, best, out=B[2])
+            np.maximum(r11, best, out=best)
+            np.greater(r22, best, out=B[3])
+            np.logical_not(B[3], out=B[4])
+            np.logical_and(B[2], B[4], out=B[2])      # 2 wins: 2 and not 3
+            np.logical_or(B[2], B[3], out=B[4])
+            np.logical_not(B[4], out=B[4])            # neither 2 nor 3 wins
+            np.logical_and(B[1], B[4], out=B[1])      # 1 wins
+            np.logical_not(B[1], out=B[0])
+            np.logical_and(B[0], B[4], out=B[0])      # 0 wins: none of 1, 2, 3
+            np.copyto(G, B[:4])
+            # q (times 4 q_k) = the chosen row of C, as a weighted sum of rows
+            # (branch-free: NumPy's masked copies are slower than this).
+            Q = C[0]
+            mul(Q, G[0], out=Q)
+            for k in (1, 2, 3):
+                mul(C[k], G[k], out=C[k])
+                add(Q, C[k], out=Q)
+            # normalise, with w >= 0 (w + 0.0 turns a -0.0 into +0.0)
+            n2, sign = T[3], T[4]
+            mul(Q[0], Q[0], out=n2)
+            for k in (1, 2, 3):
+                mul(Q[k], Q[k], out=sign)
+                add(n2, sign, out=n2)
+            np.sqrt(n2, out=n2)
+            np.divide(1.0, n2, out=n2)
+            add(Q[0], 0.0, out=sign)
+            np.copysign(n2, sign, out=n2)
+            mul(Q, n2, out=out[s:e].T)
+    return out
+
+
+def _check_block(S, T, start, tol, single):
+    """Refuse the matrices of a block (rows of ``S``) that are not rotations."""
 
     def name(i):
-        return "R" if single else f"R[{i}]"
+        return "R" if single else f"R[{start + i}]"
 
-    G = np.einsum("nki,nkj->nij", M, M)
-    G -= np.eye(3)
-    err = np.abs(G).max(axis=(1, 2))
-    with np.errstate(invalid="ignore"):
-        bad = err > tol
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = S
+    err, a, b = T[0], T[1], T[2]
+    mul = np.multiply
+    # err = max |R^T R - I| over the six distinct entries of R^T R,
+    # (R^T R)_ij = R0i R0j + R1i R1j + R2i R2j.
+    first = True
+    for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
+        mul(S[i], S[j], out=a)
+        mul(S[3 + i], S[3 + j], out=b)
+        np.add(a, b, out=a)
+        mul(S[6 + i], S[6 + j], out=b)
+        np.add(a, b, out=a)
+        if i == j:
+            np.subtract(a, 1.0, out=a)
+        np.absolute(a, out=a)
+        if first:
+            np.copyto(err, a)
+            first = False
+        else:
+            np.maximum(err, a, out=err)
+    bad = ~(err <= tol)          # NaN entries give NaN errors: refused too
     if bad.any():
-        i = int(np.nanargmax(np.where(np.isnan(err), -np.inf, err)))
+        i = int(np.flatnonzero(bad)[0])
+        if not np.isfinite(S[:, i]).all():
+            raise ValueError(f"{name(i)} has NaN or infinite entries")
         raise ValueError(
-            f"{name(i)} is not a rotation matrix: R^T R differs from the identity "
-            f"by {err[i]:.3g} (tolerance {tol:g}); use "
+            f"{name(i)} is not a rotation matrix: R^T R differs from the "
+            f"identity by {err[i]:.3g} (tolerance {tol:g}); use "
             f"rotations.orthonormalize first, or pass tol=None"
         )
-    # det = c0 . (c1 x c2) with the columns c0, c1, c2.
-    c0, c1, c2 = M[:, :, 0], M[:, :, 1], M[:, :, 2]
-    det = np.einsum("ij,ij->i", c0, np.cross(c1, c2))
+    # det R = R00 (R11 R22 - R12 R21) - R01 (R10 R22 - R12 R20)
+    #       + R02 (R10 R21 - R11 R20)
+    det, c = T[0], T[3]
+    np.multiply(r11, r22, out=a)
+    np.multiply(r12, r21, out=b)
+    np.subtract(a, b, out=a)
+    np.multiply(r00, a, out=det)
+    np.multiply(r10, r22, out=a)
+    np.multiply(r12, r20, out=b)
+    np.subtract(a, b, out=a)
+    np.multiply(r01, a, out=c)
+    np.subtract(det, c, out=det)
+    np.multiply(r10, r21, out=a)
+    np.multiply(r11, r20, out=b)
+    np.subtract(a, b, out=a)
+    np.multiply(r02, a, out=c)
+    np.add(det, c, out=det)
     if np.any(det < 0):
-        i = int(np.argmin(det))
+        i = int(np.flatnonzero(det < 0)[0])
         raise ValueError(
-            f"{name(i)} is not a rotation matrix: det = {det[i]:.3g} is negative, "
-            f"a reflection (a rotation has det = +1)"
+            f"{name(i)} is not a rotation matrix: det = {det[i]:.3g} is "
+            f"negative, a reflection (a rotation has det = +1)"
         )
 
 
@@ -786,26 +885,34 @@ def slerp(q0, q1, t, out=None):
     if scalar_t:
         two_t, two_1mt = 2.0 * float(t), 2.0 - 2.0 * float(t)
     m0 = min(BLOCK, n)
-    D_buf = np.empty((m0, 4))
-    S_buf = np.empty((m0, 4))
-    tmp = np.empty((4, m0))
-    A_buf = np.empty((2, m0))
-    flip_buf = np.empty(m0, dtype=bool)
+    # Structure of arrays: a block of q0 (and of q1) is copied transposed,
+    # (4, m), so that the per-row weights multiply contiguous rows.
+    P_buf = np.empty((4, 4, m0))
+    tmp = np.empty((5, m0))
+    W_buf = np.empty((2, m0))
     mul, add, sub, div = np.multiply, np.add, np.subtract, np.divide
     with np.errstate(invalid="ignore", divide="ignore"):
         for s in range(0, n, BLOCK):
             e = min(s + BLOCK, n)
             m = e - s
-            a, b, ob = q0[s:e], q1[s:e], out[s:e]
-            D, S = D_buf[:m], S_buf[:m]
-            d2, s2, r, k = tmp[:, :m]
-            A = A_buf[:, :m]
-            flip = flip_buf[:m]
-            sub(a, b, out=D)
-            add(a, b, out=S)
-            _sum_squares(D, d2)            # |q0 - q1|^2
-            _sum_squares(S, s2)            # |q0 + q1|^2
-            np.greater(d2, s2, out=flip)   # q0 . q1 < 0: use -q1
+            A, B, D, S = P_buf[:, :, :m]
+            d2, s2, r, k, sign = tmp[:, :m]
+            W = W_buf[:, :m]
+            np.copyto(A, q0[s:e].T)
+            np.copyto(B, q1[s:e].T)
+            sub(A, B, out=D)
+            add(A, B, out=S)
+            mul(D, D, out=D)
+            mul(S, S, out=S)
+            add(D[0], D[1], out=d2)
+            add(d2, D[2], out=d2)
+            add(d2, D[3], out=d2)          # |q0 - q1|^2
+            add(S[0], S[1], out=s2)
+            add(s2, S[2], out=s2)
+            add(s2, S[3], out=s2)          # |q0 + q1|^2
+            # q0 . q1 < 0 (|q0 - q1| > |q0 + q1|): use -q1, the shorter way
+            sub(s2, d2, out=sign)
+            np.copysign(1.0, sign, out=sign)
             # r = tan(theta / 2) = |q0 - q1'| / |q0 + q1'| <= 1
             np.minimum(d2, s2, out=r)
             np.maximum(d2, s2, out=k)
@@ -819,19 +926,19 @@ def slerp(q0, q1, t, out=None):
             mul(k, 0.5, out=k)
             np.arctan(r, out=r)            # theta / 2
             if scalar_t:
-                mul(r, two_1mt, out=A[0])
-                mul(r, two_t, out=A[1])
+                mul(r, two_1mt, out=W[0])
+                mul(r, two_t, out=W[1])
             else:
                 tb = t[s:e]
-                mul(tb, -2.0, out=A[0])
-                add(A[0], 2.0, out=A[0])
-                mul(A[0], r, out=A[0])     # (1 - t) theta
-                mul(tb, 2.0, out=A[1])
-                mul(A[1], r, out=A[1])     # t theta
-            np.sin(A, out=A)
-            mul(A, k, out=A)               # the two weights
-            np.negative(A[1], out=A[1], where=flip)
-            _scale_rows(a, A[0], ob)
-            _scale_rows(b, A[1], D)
-            add(ob, D, out=ob)
+                mul(tb, -2.0, out=W[0])
+                add(W[0], 2.0, out=W[0])
+                mul(W[0], r, out=W[0])     # (1 - t) theta
+                mul(tb, 2.0, out=W[1])
+                mul(W[1], r, out=W[1])     # t theta
+            np.sin(W, out=W)
+            mul(W, k, out=W)               # the two weights
+            mul(W[1], sign, out=W[1])
+            mul(A, W[0], out=A)
+            mul(B, W[1], out=B)
+            add(A, B, out=out[s:e].T)
     return out
