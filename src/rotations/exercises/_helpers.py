@@ -17,7 +17,8 @@ def describe_value(value):
     if isinstance(value, Quaternion):
         return str(value)
     if isinstance(value, np.ndarray):
-        return np.array2string(value, precision=4, suppress_small=True, separator=", ")
+        text = np.array2string(value, precision=4, suppress_small=True, separator=", ")
+        return " ".join(text.split())  # one line, even for a 2-D array
     if isinstance(value, (float, np.floating)):
         return f"{float(value):.6g}"
     if isinstance(value, np.integer):
