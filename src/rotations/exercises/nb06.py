@@ -1,0 +1,309 @@
+"""Exercises of notebook 06-interpolation-slerp: slerp by hand, its angle, its power form."""
+
+from __future__ import annotations
+
+import warnings
+from contextlib import contextmanager
+
+import numpy as np
+
+from ..interpolation import angular_distance, nlerp, slerp
+from ..quaternion import Quaternion
+from . import Mistake, call, describe_value, exercise, expect_close, expect_same_rotation
+
+NOTEBOOK = "06-interpolation-slerp"
+
+
+@contextmanager
+def _quiet():
+    """No NumPy warnings while a learner's code runs (the verdict says it all)."""
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        yield
+
+
+def _quaternion(got, context):
+    if not isinstance(got, Quaternion):
+        raise Mistake(
+            f"{context} should be a Quaternion, got {describe_value(got)} "
+            f"(of type {type(got).__name__})"
+        )
+    return got
+
+
+def _has_nan(q):
+    return bool(np.any(np.isnan(q.as_array())))
+
+
+def _close_up_to_sign(a, b, atol=1e-9):
+    x, y = a.as_array(), b.as_array()
+    if np.any(np.isnan(x)) or np.any(np.isnan(y)):
+        return False
+    return bool(np.allclose(x, y, atol=atol) or np.allclose(x, -y, atol=atol))
+
+
+# The inputs of the checks.  Q . R > 0; with -R the dot product is negative.
+_Q = Quaternion.from_axis_angle([1.0, 2.0, 3.0], 0.8)
+_R = Quaternion.from_axis_angle([-1.0, 0.5, 2.0], 2.2)
+#: q = r exactly, q . r = 1 exactly: theta = 0.
+_SAME = Quaternion(0.5, 0.5, 0.5, 0.5)
+#: A unit quaternion whose q . q rounds to 1.0000000000000002.
+_ROUNDED = Quaternion(0.2, 0.4, 0.4, 0.8)
+
+
+# ----------------------------------------------------------------------
+# 06-slerp: implement slerp, checked on its edge cases
+# ----------------------------------------------------------------------
+def _slerp_solution(q, r, t):
+    d = q.dot(r)
+    if d < 0:  # -r is the same rotation: take the short way
+        r, d = -r, -d
+    d = min(d, 1.0)  # rounding may push q.r above 1
+    theta = np.arccos(d)
+    if theta < 1e-6:  # sin(theta) = 0: use the limit, lerp
+        return ((1 - t) * q + t * r).normalized()
+    return (np.sin((1 - t) * theta) * q + np.sin(t * theta) * r) / np.sin(theta)
+
+
+def _slerp_no_sign_flip(q, r, t):
+    d = min(q.dot(r), 1.0)
+    theta = np.arccos(d)
+    if theta < 1e-6:
+        return ((1 - t) * q + t * r).normalized()
+    return (np.sin((1 - t) * theta) * q + np.sin(t * theta) * r) / np.sin(theta)
+
+
+def _slerp_nan_weights(q, r, t):
+    d = q.dot(r)
+    if d < 0:
+        r, d = -r, -d
+    theta = np.arccos(min(d, 1.0))
+    a = np.sin((1 - t) * theta) / np.sin(theta)  # 0 / 0 = NaN when q = r
+    b = np.sin(t * theta) / np.sin(theta)
+    return a * q + b * r
+
+
+def _slerp_divides_by_zero(q, r, t):
+    d = q.dot(r)
+    if d < 0:
+        r, d = -r, -d
+    theta = np.arccos(min(d, 1.0))
+    return (np.sin((1 - t) * theta) * q + np.sin(t * theta) * r) / np.sin(theta)
+
+
+def _slerp_no_clip(q, r, t):
+    d = q.dot(r)
+    if d < 0:
+        r, d = -r, -d
+    theta = np.arccos(d)
+    if theta < 1e-6:
+        return ((1 - t) * q + t * r).normalized()
+    return (np.sin((1 - t) * theta) * q + np.sin(t * theta) * r) / np.sin(theta)
+
+
+def _slerp_3d_angle(q, r, t):
+    d = q.dot(r)
+    if d < 0:
+        r, d = -r, -d
+    theta = 2 * np.arccos(min(d, 1.0))
+    if theta < 1e-6:
+        return ((1 - t) * q + t * r).normalized()
+    return (np.sin((1 - t) * theta) * q + np.sin(t * theta) * r) / np.sin(theta)
+
+
+def _call_slerp(answer, q, r, t, context, trap=None):
+    try:
+        with _quiet():
+            got = call(answer, q, r, t, what=context)
+    except Mistake as m:
+        if trap is None:
+            raise
+        raise Mistake(f"{m}; {trap}") from None
+    return _quaternion(got, context)
+
+
+_THETA_ZERO_TRAP = (
+    "here q = r, so θ = 0 and sin θ = 0: sin((1-t)θ) / sin θ is 0/0; when θ "
+    "is (nearly) 0, return the limit, the normalised lerp (1-t) q + t r (or q)"
+)
+_CLIP_TRAP = (
+    "here q = r, but q·r is computed as 1.0000000000000002 by rounding, and "
+    "arccos of a number above 1 is NaN: clip q·r to at most 1 before arccos"
+)
+
+
+@exercise(
+    "06-slerp",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write my_slerp(q, r, t) with the sine-weight formula: the short way "
+        "(replace r by -r when q·r < 0), finite at θ = 0, robust to rounding."
+    ),
+    solution=_slerp_solution,
+    mistakes=[
+        (_slerp_no_sign_flip, "you forgot the sign flip when q·r < 0"),
+        (_slerp_nan_weights, "sin θ = 0"),
+        (_slerp_divides_by_zero, "sin θ = 0"),
+        (_slerp_no_clip, "clip q·r"),
+        (nlerp, "that is nlerp"),
+        (_slerp_3d_angle, "θ is the 4-D angle"),
+        (lambda q, r, t: (1 - t) * q + t * r, "expected"),
+    ],
+)
+def _slerp_check(answer):
+    # 1. A generic pair, at the ends and in between.
+    for t in (0.0, 1.0, 0.25, 0.5):
+        context = f"my_slerp(q, r, {t:g}) with q = {_Q}, r = {_R}"
+        got = _call_slerp(answer, _Q, _R, t, context)
+        expected = slerp(_Q, _R, t)
+        if _has_nan(got):
+            raise Mistake(f"{context}: got NaN ({got}); expected {expected}")
+        if _close_up_to_sign(got, expected):
+            continue
+        if _close_up_to_sign(got, nlerp(_Q, _R, t)):
+            raise Mistake(
+                f"{context}: that is nlerp, the normalised chord: the right path at the "
+                f"wrong speed; use the sine weights (expected {expected}, got {got})"
+            )
+        if _close_up_to_sign(got, _slerp_3d_angle(_Q, _R, t)):
+            raise Mistake(
+                f"{context}: θ is the 4-D angle between q and r, arccos(q·r), half the "
+                f"3-D rotation angle; you used 2 arccos(q·r) (expected {expected}, "
+                f"got {got})"
+            )
+        expect_same_rotation(got, expected, context)
+    # 2. theta = 0 exactly.
+    context = f"my_slerp(q, q, 0.3) with q = {_SAME} (θ = 0)"
+    got = _call_slerp(answer, _SAME, _SAME, 0.3, context, trap=_THETA_ZERO_TRAP)
+    if _has_nan(got):
+        raise Mistake(f"{context}: got NaN; {_THETA_ZERO_TRAP}")
+    expect_same_rotation(got, _SAME, context)
+    # 3. q . r < 0: the short way is towards -r.
+    r = -_R
+    for t in (0.5, 0.25):
+        context = f"my_slerp(q, r, {t:g}) with q = {_Q}, r = {r} (q·r < 0)"
+        got = _call_slerp(answer, _Q, r, t, context)
+        expected = slerp(_Q, r, t)
+        if _close_up_to_sign(got, expected):
+            continue
+        if _close_up_to_sign(got, slerp(_Q, r, t, shortest=False)):
+            raise Mistake(
+                f"{context}: you forgot the sign flip when q·r < 0: this path turns "
+                f"{np.rad2deg(2 * np.arccos(_Q.dot(r))):.1f} degrees the long way; "
+                f"replace r by -r (the same rotation) to turn "
+                f"{np.rad2deg(angular_distance(_Q, r)):.1f} degrees (expected "
+                f"{expected}, got {got})"
+            )
+        expect_same_rotation(got, expected, context)
+    # 4. q = r with q . r rounded above 1.
+    context = f"my_slerp(q, q, 0.5) with q = {_ROUNDED}"
+    got = _call_slerp(answer, _ROUNDED, _ROUNDED, 0.5, context, trap=_CLIP_TRAP)
+    if _has_nan(got):
+        raise Mistake(f"{context}: got NaN; {_CLIP_TRAP}")
+    expect_same_rotation(got, _ROUNDED, context)
+
+
+# ----------------------------------------------------------------------
+# 06-angle-between: the 3-D angle between two orientations
+# ----------------------------------------------------------------------
+def _angle_solution(q, r):
+    return 2 * np.arccos(min(abs(q.dot(r)), 1.0))
+
+
+@exercise(
+    "06-angle-between",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write rotation_angle_between(q, r), the 3-D angle (radians, in [0, pi]) "
+        "of the rotation taking orientation q to orientation r."
+    ),
+    solution=_angle_solution,
+    mistakes=[
+        (lambda q, r: np.arccos(min(abs(q.dot(r)), 1.0)), "half the 3-D"),
+        (lambda q, r: 2 * np.arccos(min(q.dot(r), 1.0)), "use |q·r|"),
+        (lambda q, r: 2 * np.arccos(abs(q.dot(r))), "clip"),
+    ],
+)
+def _angle_check(answer):
+    cases = (
+        (_Q, _R, "q·r > 0"),
+        (_Q, -_R, "q·r < 0"),
+        (_ROUNDED, _ROUNDED, "q = r, with q·r rounded to 1.0000000000000002"),
+    )
+    for q, r, note in cases:
+        context = f"rotation_angle_between({q}, {r}) ({note})"
+        with _quiet():
+            got = call(answer, q, r, what=context)
+        expected = angular_distance(q, r)
+        try:
+            value = float(got)
+        except (TypeError, ValueError):
+            raise Mistake(
+                f"{context} should be a number, got {describe_value(got)}"
+            ) from None
+        if np.isnan(value):
+            raise Mistake(
+                f"{context}: got NaN; q·r is computed as {q.dot(r)!r} by rounding and "
+                "arccos of a number above 1 is NaN: clip |q·r| to at most 1"
+            )
+        if abs(value - expected) < 1e-9:
+            continue
+        if expected > 0 and abs(value - expected / 2) < 1e-9:
+            raise Mistake(
+                f"{context}: expected {expected:.6f}, got {value:.6f}: arccos(q·r) is "
+                "the 4-D angle between q and r, half the 3-D rotation angle"
+            )
+        if abs(value - (2 * np.pi - expected)) < 1e-9:
+            raise Mistake(
+                f"{context}: expected {expected:.6f}, got {value:.6f}, the long way "
+                "round: -r is the same orientation as r, so use |q·r|"
+            )
+        expect_close(value, expected, context)
+
+
+# ----------------------------------------------------------------------
+# 06-power-form: the slides' s(t) = (r q^-1)^t q
+# ----------------------------------------------------------------------
+def _power_solution(q, r, t):
+    return (r * q.inverse()) ** t * q
+
+
+@exercise(
+    "06-power-form",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write power_slerp(q, r, t) = (r q^-1)^t q with the Quaternion operations "
+        "*, inverse() and ** (q·r > 0 in the checks)."
+    ),
+    solution=_power_solution,
+    mistakes=[
+        (lambda q, r, t: q ** (1 - t) * r**t, "do not commute"),
+        (lambda q, r, t: (r * q.inverse()) ** t, "s(0) should be q"),
+        (lambda q, r, t: (q.inverse() * r) ** t * q, "q^-1 r"),
+    ],
+)
+def _power_check(answer):
+    for t in (0.0, 1.0, 0.3, 0.8):
+        context = f"power_slerp(q, r, {t:g}) with q = {_Q}, r = {_R}"
+        with _quiet():
+            got = _quaternion(call(answer, _Q, _R, t, what=context), context)
+        expected = slerp(_Q, _R, t)
+        if _close_up_to_sign(got, expected):
+            continue
+        if t == 0.0:
+            raise Mistake(
+                f"{context}: s(0) should be q = {_Q}, got {got}; multiply "
+                "(r q^-1)^t by q on the right"
+            )
+        if _close_up_to_sign(got, _Q.inverse() * _R * _Q) and t == 1.0:
+            raise Mistake(
+                f"{context}: s(1) should be r, got q^-1 r q = {got}; q^-1 r is the turn "
+                "from q to r in the body frame and belongs on the right, q (q^-1 r)^t; "
+                "on the left of q use r q^-1"
+            )
+        if _close_up_to_sign(got, _Q ** (1 - t) * _R**t):
+            raise Mistake(
+                f"{context}: q^(1-t) r^t is not slerp because quaternions do not "
+                f"commute (expected {expected}, got {got})"
+            )
+        expect_same_rotation(got, expected, context)
