@@ -21,9 +21,13 @@ For each batch size N it times ``batch.multiply``, ``batch.rotate``,
 The machine is shared and noisy, so every figure is the median of several
 repeats, and within each repeat the candidates are interleaved (their order
 rotates from one repeat to the next): a slow spell then hurts all the
-candidates of a repeat alike, and the *ratios* stay meaningful.  Absolute
-times are printed for information; the targets at the end are checked with
-ratios only.  The exit status is 0 if every target passes, 1 otherwise.
+candidates of a repeat alike, and the *ratios* stay meaningful.  Times are
+CPU time of this process by default (``--clock wall`` for wall-clock time):
+wall-clock time also counts the moments when other processes hold the CPU,
+which hits a 10 ms call and a 1 s call unequally.  Absolute times are
+printed for information; the targets at the end are checked with ratios
+only (the ratio of the medians, and the range of the per-repeat ratios).
+The exit status is 0 if every target passes, 1 otherwise.
 
 Conventions: quaternions are scalar first, ``(w, x, y, z)``; SciPy is fed
 ``q[:, [1, 2, 3, 0]]`` (scalar last), numpy-quaternion is scalar first.
@@ -40,9 +44,30 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def _reexec_in_project_venv():
+    """Run again with the project's ``.venv`` interpreter if there is one.
+
+    So that ``python benchmarks/bench.py`` (any Python) after ``make setup``
+    measures the packages of the project's environment.
+    """
+    venv = ROOT / ".venv"
+    if Path(sys.prefix).resolve() == venv.resolve():
+        return
+    for rel in ("bin/python", "Scripts/python.exe"):
+        python = venv / rel
+        if python.exists():
+            print(f"(running with {python.relative_to(ROOT)})", flush=True)
+            os.execv(str(python), [str(python), str(Path(__file__).resolve()),
+                                   *sys.argv[1:]])
+
+
+if __name__ == "__main__":
+    _reexec_in_project_venv()
+
+import numpy as np  # noqa: E402 (after the re-exec: any Python may start us)
 
 try:
     import rotations  # noqa: F401
@@ -64,6 +89,12 @@ except ImportError:  # numpy-quaternion is optional (the "dev" extra)
 #: Shortest time of one measurement: fast calls are looped until they last
 #: this long, and the time per call is reported.
 MIN_MEASURE = 0.02
+
+#: The clocks of ``--clock``.  CPU time of this process is the default: on a
+#: shared machine, wall-clock time also counts the moments when other
+#: processes hold the CPU, which hits a 10 ms call and a 1 s call unequally.
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+clock = CLOCKS["cpu"]
 
 OPERATIONS = ("multiply", "rotate", "slerp", "to_matrix")
 
@@ -157,8 +188,16 @@ def candidates(n, rng):
 # ----------------------------------------------------------------------
 # Timing
 # ----------------------------------------------------------------------
+#: Candidates slower than this (one call, in seconds) are timed in at most
+#: SLOW_REPEATS repeats, to keep the default run near a minute.  Their
+#: spread over repeats is a few percent (see the targets' ranges), far
+#: below the margins of the targets.
+SLOW_CALL = 0.5
+SLOW_REPEATS = 3
+
+
 def loops_for(fn):
-    """Warm ``fn`` up and choose how many calls make one measurement."""
+    """Warm ``fn`` up; return (calls per measurement, seconds of one call)."""
     start = time.perf_counter()
     fn()
     once = time.perf_counter() - start
@@ -166,26 +205,35 @@ def loops_for(fn):
         start = time.perf_counter()
         fn()
         once = time.perf_counter() - start
-    return max(1, math.ceil(MIN_MEASURE / max(once, 1e-9)))
+    return max(1, math.ceil(MIN_MEASURE / max(once, 1e-9))), once
 
 
 def measure(fn, loops):
-    start = time.perf_counter()
+    start = clock()
     for _ in range(loops):
         fn()
-    return (time.perf_counter() - start) / loops
+    return (clock() - start) / loops
 
 
 def time_all(ops, repeats):
-    """Median seconds per call of every candidate, interleaved repeats."""
-    plan = [(op, name, fn, loops_for(fn)) for op, cands in ops.items()
-            for name, fn in cands]
-    samples = {(op, name): [] for op, name, _, _ in plan}
+    """Seconds per call of every candidate, one sample per repeat.
+
+    The candidates are interleaved: each repeat times all of them once, in
+    an order that rotates from one repeat to the next.
+    """
+    plan = []
+    for op, cands in ops.items():
+        for name, fn in cands:
+            loops, once = loops_for(fn)
+            plan.append((op, name, fn, loops,
+                         min(repeats, SLOW_REPEATS) if once > SLOW_CALL else repeats))
+    samples = {(op, name): [] for op, name, _, _, _ in plan}
     for r in range(repeats):
         shift = r % len(plan)
-        for op, name, fn, loops in plan[shift:] + plan[:shift]:
-            samples[op, name].append(measure(fn, loops))
-    return {key: statistics.median(ts) for key, ts in samples.items()}
+        for op, name, fn, loops, times in plan[shift:] + plan[:shift]:
+            if r < times:
+                samples[op, name].append(measure(fn, loops))
+    return samples
 
 
 def import_cost(repeats):
@@ -195,9 +243,10 @@ def import_cost(repeats):
     env["PYTHONPATH"] = os.pathsep.join(
         filter(None, [str(ROOT / "src"), env.get("PYTHONPATH")])
     )
+    timer = "process_time" if clock is time.process_time else "perf_counter"
     code = (
-        "import time; t = time.perf_counter(); import {mod}; "
-        "print(time.perf_counter() - t)"
+        f"import time; t = time.{timer}(); import {{mod}}; "
+        f"print(time.{timer}() - t)"
     )
     modules = ("numpy", "rotations", "rotations.batch")
     samples = {m: [] for m in modules}
@@ -215,7 +264,7 @@ def import_cost(repeats):
 # Report
 # ----------------------------------------------------------------------
 def print_table(n, ops, times):
-    print(f"\nN = {n:,}   (ms per call, median of interleaved repeats)")
+    print(f"\nN = {n:,}   (ms per call, median of the interleaved repeats)")
     print(f"{'operation':<10} {'candidate':<27} {'time ms':>10} "
           f"{'x bandwidth':>12} {'peer / batch':>13}")
     for op, cands in ops.items():
@@ -226,55 +275,60 @@ def print_table(n, ops, times):
             speed = f"{t / batch_time:12.2f}x" if k > 0 else f"{'1':>12}x"
             print(f"{op if k == 0 else '':<10} {name:<27} {t * 1e3:10.3f} "
                   f"{t / bw:12.2f} {speed:>13}")
-    print("  (peer / batch > 1: batch is that many times faster than the peer)")
+    print("  (peer / batch > 1: batch is that many times faster than the peer; "
+          f"candidates slower than {SLOW_CALL} s per call: {SLOW_REPEATS} repeats)")
 
 
-def check_targets(n, times, imports):
-    """Print PASS/FAIL of each target; return True if all pass (or skip)."""
-    def get(op, name):
-        return times.get((op, name))
+def check_targets(n, samples, imports):
+    """Print PASS/FAIL of each target; return True if all pass (or skip).
 
+    A ratio is the ratio of the medians; the range after it is the spread
+    of the ratios of the two candidates within each repeat.
+    """
     rows = []
 
-    def target(text, value, ok, skip=None):
-        if skip:
-            rows.append(("SKIP", text, skip))
-        else:
-            rows.append(("PASS" if ok else "FAIL", text, value))
+    def ratio(op, slow, fast):
+        """(ratio of medians, min and max per-repeat ratio), or None."""
+        a, b = samples.get((op, slow)), samples.get((op, fast))
+        if a is None or b is None:
+            return None
+        per_repeat = [x / y for x, y in zip(a, b, strict=False)]  # common repeats
+        return (statistics.median(a) / statistics.median(b),
+                min(per_repeat), max(per_repeat))
 
-    mul = get("multiply", "batch.multiply")
-    bw = get("multiply", "bandwidth np.add")
+    def target(text, r, ok, unit, missing):
+        if r is None:
+            rows.append(("SKIP", text, f"({missing} not installed)"))
+            return
+        value, lo, hi = r
+        rows.append(("PASS" if ok(value) else "FAIL", text,
+                     f"{value:.2f}{unit}  (per repeat {lo:.2f}-{hi:.2f})"))
+
     target("batch.multiply <= 4x the bandwidth reference",
-           f"{mul / bw:.2f}x", mul / bw <= 4)
-    sp = get("multiply", "SciPy r1 * r2")
+           ratio("multiply", "batch.multiply", "bandwidth np.add"),
+           lambda x: x <= 4, "x its time", "")
     target("batch.multiply >= 50x faster than SciPy r1 * r2",
-           sp and f"{sp / mul:.1f}x faster", sp and sp / mul >= 50,
-           None if sp else "SciPy not installed")
-    nq = get("multiply", "numpy-quaternion p * q")
+           ratio("multiply", "SciPy r1 * r2", "batch.multiply"),
+           lambda x: x >= 50, "x faster", "SciPy")
     target("batch.multiply within 3x of numpy-quaternion",
-           nq and f"{mul / nq:.2f}x its time", nq and mul / nq <= 3,
-           None if nq else "numpy-quaternion not installed")
-    rot = get("rotate", "batch.rotate")
-    sp = get("rotate", "SciPy r.apply(v)")
+           ratio("multiply", "batch.multiply", "numpy-quaternion p * q"),
+           lambda x: x <= 3, "x its time", "numpy-quaternion")
     target("batch.rotate >= 1.2x faster than SciPy apply",
-           sp and f"{sp / rot:.2f}x faster", sp and sp / rot >= 1.2,
-           None if sp else "SciPy not installed")
-    sl = get("slerp", "batch.slerp")
-    sp = get("slerp", "SciPy pairwise formula")
+           ratio("rotate", "SciPy r.apply(v)", "batch.rotate"),
+           lambda x: x >= 1.2, "x faster", "SciPy")
     target("batch.slerp >= 20x faster than SciPy's pairwise formula",
-           sp and f"{sp / sl:.1f}x faster", sp and sp / sl >= 20,
-           None if sp else "SciPy not installed")
-    nq = get("slerp", "numpy-quaternion slerp")
+           ratio("slerp", "SciPy pairwise formula", "batch.slerp"),
+           lambda x: x >= 20, "x faster", "SciPy")
     target("batch.slerp no slower than numpy-quaternion slerp",
-           nq and f"{nq / sl:.2f}x faster", nq and nq / sl >= 1,
-           None if nq else "numpy-quaternion not installed")
+           ratio("slerp", "numpy-quaternion slerp", "batch.slerp"),
+           lambda x: x >= 1, "x faster", "numpy-quaternion")
     extra = imports["rotations"] - imports["numpy"]
-    target("import rotations adds < 0.3 s beyond numpy",
-           f"{extra:.3f} s", extra < 0.3)
+    rows.append(("PASS" if extra < 0.3 else "FAIL",
+                 "import rotations adds < 0.3 s beyond numpy", f"{extra:.3f} s"))
 
     print(f"\nTargets (float64, N = {n:,}, ratios measured in this run)")
     for status, text, value in rows:
-        print(f"  {status}  {text:<58} {value}")
+        print(f"  {status}  {text:<56} {value}")
     return all(status != "FAIL" for status, _, _ in rows)
 
 
@@ -296,23 +350,30 @@ def main(argv=None):
                         help="batch sizes N, comma separated (default 1e3,1e5,1e6)")
     parser.add_argument("--repeats", type=int, default=5,
                         help="interleaved repeats per candidate (default 5)")
+    parser.add_argument("--clock", choices=sorted(CLOCKS), default="cpu",
+                        help="cpu: CPU time of this process (default; robust "
+                             "on a shared machine), wall: perf_counter")
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error("--repeats must be >= 1")
+    global clock
+    clock = CLOCKS[args.clock]
 
     print(f"rotations.batch benchmark: Python {sys.version.split()[0]}, "
           f"NumPy {np.__version__}, "
           f"SciPy {'absent' if Rotation is None else __import__('scipy').__version__}, "
           f"numpy-quaternion "
           f"{'absent (skipped)' if npq is None else npq.__version__}, "
-          f"{os.cpu_count()} CPUs, block = {batch.BLOCK} rows")
+          f"{os.cpu_count()} CPUs, block = {batch.BLOCK} rows, "
+          f"clock = {args.clock}")
     rng = np.random.default_rng(20240601)
     results = {}
     for n in args.sizes:
         ops = candidates(n, rng)
-        times = time_all(ops, args.repeats)
+        samples = time_all(ops, args.repeats)
+        times = {key: statistics.median(ts) for key, ts in samples.items()}
         print_table(n, ops, times)
-        results[n] = times
+        results[n] = samples
         del ops
 
     imports = import_cost(max(5, args.repeats))

@@ -26,7 +26,8 @@ No function normalises its input unless it says so: the rotation formulas
 assume unit quaternions (use :func:`normalize` first).  NaN entries are not
 refused: they propagate to the rows of the result that depend on them.
 
-How it is fast (NumPy only, no compiled code of its own):
+How it is fast (NumPy only, no compiled code of its own; the figures are
+measured by ``benchmarks/bench.py``):
 
 * The Hamilton product uses the Cayley--Dickson form of a quaternion as a
   pair of complex numbers (see the comment in :func:`multiply`): an
@@ -35,6 +36,11 @@ How it is fast (NumPy only, no compiled code of its own):
 * Long batches are processed in blocks of :data:`BLOCK` rows with
   preallocated temporaries and ``out=`` arguments, so the intermediate
   arrays stay in the CPU cache instead of travelling to main memory.
+* Inside a block, the work is done on columns (``q[:, 0]``...) or on a
+  transposed copy of the block, ``(4, m)``: NumPy is slow on rows of 4
+  entries (an ``(m, 4) * (m, 1)`` broadcast loops over the short rows) and
+  fast on long contiguous rows.  Masked operations (``where=``) are avoided
+  too: they are slow, and arithmetic blends do the same job.
 * A single quaternion applied to many vectors is first turned into a
   matrix: applying a matrix (9 multiplications, 6 additions per vector) is
   cheaper than ``q v q*``, and ``matmul`` does it at memory speed.
@@ -55,9 +61,12 @@ __all__ = [
     "to_matrix",
 ]
 
-#: Rows per block: 8192 rows of 4 float64 are 256 KiB, so the few arrays of
-#: a block fit in a 512 KiB L2 cache.  Measured: 8-16 k rows are best,
-#: 1-2 k rows lose to the Python overhead per block, whole arrays to memory.
+#: Rows per block.  A block of 8192 quaternions is 256 KiB, so the arrays a
+#: function touches per block (a few hundred KiB to 1 MiB) stay in the L2
+#: and L3 caches.  Measured on a 2-core AMD EPYC (512 KiB L2 per core,
+#: 8 MiB L3): 8-16 k rows are best; 1-2 k rows lose to the Python overhead
+#: per block (about 1 us per ufunc call), whole arrays (no blocks) to the
+#: memory bandwidth (2-3x slower at N = 1e6).
 BLOCK = 8192
 
 _F8 = np.float64
@@ -301,6 +310,9 @@ def conjugate(q, out=None):
     if q.ndim == 1:
         out[:] = (q[0], -q[1], -q[2], -q[3])
         return out
+    if out is not q and _overlaps(out, q):
+        np.copyto(out, conjugate(q))
+        return out
     # In the pair form q = a + b j the conjugate is conj(a) - b j: two
     # complex passes over the array instead of a (4,)-broadcast product.
     if q.strides[1] == 8 and out.strides[1] == 8:
@@ -356,7 +368,8 @@ def normalize(q, out=None):
     ------
     ValueError
         If a row is the zero quaternion, which has no direction; the
-        message names the (first) row.
+        message names the (first) row.  (Rows are processed in blocks: when
+        the error is raised, ``out`` may already hold some results.)
 
     Examples
     --------
@@ -449,12 +462,13 @@ def rotate(q, v, out=None):
     -----
     With ``u`` the vector part of ``q``, the pairwise formula is
     ``v' = v + w t + u x t`` with ``t = 2 u x v`` (the expanded
-    ``q (0 + v) q*`` for a unit quaternion, 15 multiplications and 15
-    additions).  One quaternion applied to many vectors is first converted
-    to a matrix, then applied with ``matmul`` (9 multiplications and
-    6 additions per vector): matrices are the faster way to *apply* a
-    rotation, quaternions the faster way to *compose* them.  NaN entries
-    give NaN rows.
+    ``q (0 + v) q*`` for a unit quaternion: 18 multiplications and 12
+    additions, against 32 and 24 for two general Hamilton products).  One
+    quaternion applied to many vectors is first converted to a matrix,
+    then applied with ``matmul`` (9 multiplications and 6 additions per
+    vector): matrices are the faster way to *apply* a rotation,
+    quaternions the faster way to *compose* them.  NaN entries give NaN
+    rows.
 
     Examples
     --------
