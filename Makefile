@@ -6,11 +6,19 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: help setup lab test unit notebooks lint execute bench clean
+.PHONY: help setup lab test unit notebooks lint execute bench clean slides student gallery
+
+# The lecture decks need Node.js and npm (pinned JavaScript, lecture/package.json).
+COURSE_NOTEBOOKS := $(wildcard notebooks/[0-9][0-9]-*.ipynb)
+NODE_STAMP := lecture/node_modules/.installed
+DECKS      := lecture/build/index.html
 
 help:
 	@echo "make lab        open the course in JupyterLab (sets everything up on first use)"
-	@echo "make test       lint, unit tests and strict nbval over every notebook"
+	@echo "make test       lint, build decks and student copies, unit, nbval and browser tests"
+	@echo "make slides     build the offline reveal.js decks into lecture/build/"
+	@echo "make student    write the student copies (solutions stubbed) into build/student/"
+	@echo "make gallery    refresh the README's figures (lecture/gallery/) from the notebooks"
 	@echo "make execute    re-execute the notebooks in place (refresh committed outputs)"
 	@echo "make bench      run the performance comparison (benchmarks/bench.py)"
 	@echo "make clean      remove the virtual environment and build products"
@@ -38,8 +46,26 @@ unit: setup
 notebooks: setup
 	$(BIN)/python -m pytest notebooks
 
-test: lint
+test: lint slides student
 	$(BIN)/python -m pytest
+
+$(NODE_STAMP): lecture/package.json lecture/package-lock.json
+	@command -v npm >/dev/null || { echo "make slides needs Node.js and npm" \
+	  "(Debian: apt-get install nodejs npm)"; exit 1; }
+	cd lecture && npm ci --no-audit --no-fund --ignore-scripts
+	touch $(NODE_STAMP)
+
+$(DECKS): $(STAMP) $(NODE_STAMP) $(COURSE_NOTEBOOKS) tools/build_slides.py \
+          $(wildcard lecture/templates/*/*)
+	$(BIN)/python tools/build_slides.py
+
+slides: $(DECKS)
+
+student: setup
+	$(BIN)/python tools/student_copies.py
+
+gallery: setup
+	$(BIN)/python tools/gallery.py
 
 execute: setup
 	$(BIN)/python tools/execute_notebooks.py $(NOTEBOOKS)

@@ -20,5 +20,9 @@ dependencies:
   - hypothesis>=6.100
   - scipy>=1.13
   - ruff>=0.6
+  - nbconvert>=7.16
+  - nbclient>=0.10
+  - nbformat>=5.10
   - pip:
+      - playwright>=1.40
       - -e .

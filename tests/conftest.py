@@ -1,10 +1,102 @@
-"""Shared pytest configuration of the course's tests."""
+"""Shared pytest configuration of the course's tests.
+
+Besides the hypothesis profile, the fixtures of the slide, student-copy and
+browser tests.  The browser tests drive Debian's chromium (``apt-get install
+chromium``) through playwright from PyPI, with no browser download.  Without
+a chromium (or without playwright) they are skipped with a message naming
+what to install; with ``ROTATIONS_REQUIRE_BROWSER=1`` in the environment (CI
+sets it in ``.ci/run``) every such skip is a failure instead, so CI always
+runs them.
+"""
 
 from __future__ import annotations
 
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
 from hypothesis import settings
 
 # The machines running the tests are shared and noisy: a property test is
 # judged on its assertions, never on how long one example took.
 settings.register_profile("course", deadline=None)
 settings.load_profile("course")
+
+# -- slides, student copies, browser ------------------------------------------
+
+ROOT = Path(__file__).resolve().parent.parent
+TOOLS = ROOT / "tools"  # the build scripts, imported by the tests
+if str(TOOLS) not in sys.path:
+    sys.path.insert(0, str(TOOLS))
+
+REQUIRE_VARIABLE = "ROTATIONS_REQUIRE_BROWSER"
+CHROMIUM_VARIABLE = "ROTATIONS_CHROMIUM"
+CHROMIUM_PACKAGE = "chromium"  # Debian's package: apt-get install chromium
+
+# Flags that work headless as root on a machine without a display or GPU,
+# and that keep the browser from calling home.
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+]
+
+
+def browser_required() -> bool:
+    return os.environ.get(REQUIRE_VARIABLE, "").strip() not in ("", "0", "false", "no")
+
+
+def skip_or_fail(reason: str):
+    """Skip the test, or fail it when the environment requires the browser tests."""
+    if browser_required():
+        pytest.fail(f"{reason} ({REQUIRE_VARIABLE} is set, so this is a failure)", pytrace=False)
+    pytest.skip(reason)
+
+
+def find_chromium() -> str | None:
+    """Path of a chromium executable: $ROTATIONS_CHROMIUM, else chromium on the PATH."""
+    explicit = os.environ.get(CHROMIUM_VARIABLE)
+    if explicit:
+        return explicit if Path(explicit).exists() else None
+    for name in ("chromium", "chromium-browser"):
+        found = shutil.which(name)
+        if found:
+            return found
+    return None
+
+
+@pytest.fixture(scope="session")
+def chromium_browser():
+    """A headless Debian chromium driven by playwright (skips if there is none)."""
+    executable = find_chromium()
+    if executable is None:
+        skip_or_fail(
+            "no chromium found for the browser tests: install Debian's package "
+            f"`{CHROMIUM_PACKAGE}` (apt-get install {CHROMIUM_PACKAGE}) or set "
+            f"{CHROMIUM_VARIABLE} to a chromium executable"
+        )
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        skip_or_fail(
+            "playwright is not installed: pip install -e '.[test]' "
+            "(the browser itself is Debian's chromium; never run `playwright install`)"
+        )
+    manager = sync_playwright().start()
+    try:
+        browser = manager.chromium.launch(
+            executable_path=executable, headless=True, args=CHROMIUM_ARGS
+        )
+    except Exception as err:
+        manager.stop()
+        skip_or_fail(f"chromium at {executable} did not start under playwright: {err}")
+    yield browser
+    browser.close()
+    manager.stop()

@@ -1,0 +1,404 @@
+"""What a person sees, in a real browser: the decks, and the widgets in JupyterLab.
+
+Debian's chromium driven by playwright (see conftest.py: skipped without a
+chromium, a failure then if ROTATIONS_REQUIRE_BROWSER is set).
+
+* Each deck of ``lecture/build`` (``make slides``) opens from ``file://``
+  with every request outside the folder refused and recorded; reveal.js lays
+  out its slides, MathJax has typeset every formula with its own fonts (no
+  raw ``$`` or ``\\(`` in the visible text, no MathJax error), the speaker
+  view opens with the notes; screenshots of the title slide and of the first
+  slide with a formula go to ``build/screenshots/``.
+* JupyterLab, started on loopback in a throwaway copy of the notebooks, opens
+  ``01-euler-angles.ipynb``, runs it, moves a slider of the Euler-angle widget
+  and the figure changes, with no error on the page.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import build_slides
+import nbformat
+import pytest
+from conftest import skip_or_fail
+
+ROOT = Path(__file__).resolve().parent.parent
+BUILD = build_slides.OUT
+SCREENSHOTS = ROOT / "build" / "screenshots"
+NOTEBOOKS = build_slides.notebook_paths()
+VIEWPORT = {"width": 1280, "height": 800}
+
+# Text left in the page that MathJax should have typeset.
+RAW_TEX = re.compile(r"\$|\\\(|\\\)|\\\[|\\\]|\\[A-Za-z]{2,}")
+
+# The visible text of the slides, outside code (which MathJax leaves alone).
+VISIBLE_TEXT_JS = """
+() => {
+  const skip = new Set(['SCRIPT', 'STYLE', 'PRE', 'CODE', 'TEXTAREA', 'ASIDE']);
+  const out = [];
+  const walk = (node) => {
+    if (node.nodeType === Node.TEXT_NODE) { out.push(node.textContent); return; }
+    if (node.nodeType !== Node.ELEMENT_NODE || skip.has(node.tagName)) return;
+    if (node.classList.contains('MJX_Assistive_MathML')) return;
+    for (const child of node.childNodes) walk(child);
+  };
+  walk(document.querySelector('.reveal .slides'));
+  return out.join(' ');
+}
+"""
+
+# (h, v, number of fragments) of the first slide showing typeset math.
+FIRST_MATH_SLIDE_JS = """
+() => {
+  const tops = [...document.querySelectorAll('.reveal .slides > section')];
+  for (let h = 0; h < tops.length; h++) {
+    const inner = tops[h].querySelectorAll(':scope > section');
+    const stack = inner.length ? [...inner] : [tops[h]];
+    for (let v = 0; v < stack.length; v++) {
+      const maths = [...stack[v].querySelectorAll('.mjx-chtml')]
+        .filter(m => !m.closest('aside.notes'));
+      if (maths.length) {
+        return [h, v, stack[v].querySelectorAll('.fragment').length];
+      }
+    }
+  }
+  return null;
+}
+"""
+
+
+def markdown_has_math(nb) -> bool:
+    return any(
+        "$" in c.source for c in nb.cells
+        if c.cell_type == "markdown"
+        and c.metadata.get("slideshow", {}).get("slide_type") not in ("skip", "notes")
+    )
+
+
+class DeckPage:
+    """A deck opened in a fresh page, every request outside lecture/build refused."""
+
+    def __init__(self, browser, deck: Path):
+        self.context = browser.new_context(viewport=VIEWPORT)
+        self.page = self.context.new_page()
+        self.remote: list[str] = []
+        self.problems: list[str] = []
+        self.context.route("**/*", self._route)
+        self.page.on("pageerror", lambda err: self.problems.append(f"page error: {err}"))
+        self.page.on("console", self._console)
+        self.page.on("requestfailed",
+                     lambda r: self.problems.append(f"failed request: {r.url}"))
+        self.page.goto(deck.as_uri())
+        self.page.wait_for_selector(".reveal.ready", state="attached", timeout=30_000)
+        # reveal.js is an AMD module here (loaded by require.js): fetch its handle.
+        self.page.evaluate(
+            "() => new Promise(ok => require(['lib/reveal.js/dist/reveal.js'],"
+            " R => { window.Reveal = R; ok(); }))"
+        )
+        self.page.evaluate("() => Reveal.configure({transition: 'none'})")
+        self.settle()
+
+    def _route(self, route):
+        url = route.request.url
+        if url.startswith(("file://", "data:", "about:", "blob:")):
+            route.continue_()
+        else:
+            self.remote.append(url)
+            route.abort()
+
+    def _console(self, message):
+        if message.type == "error":
+            self.problems.append(f"console error: {message.text}")
+
+    def settle(self):
+        """Wait until MathJax has done its queue and the fonts are loaded."""
+        self.page.evaluate("() => new Promise(ok => MathJax.Hub.Queue(ok))")
+        self.page.evaluate("() => document.fonts.ready.then(() => true)")
+        self.page.wait_for_timeout(150)
+
+    def show(self, h, v, fragment=None):
+        args = f"{h}, {v}" + ("" if fragment is None else f", {fragment}")
+        self.page.evaluate(f"() => Reveal.slide({args})")
+        self.settle()
+
+    def close(self):
+        self.context.close()
+
+
+@pytest.fixture(scope="module")
+def screenshots():
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    return SCREENSHOTS
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, screenshots):
+    deck = BUILD / build_slides.deck_name(notebook)
+    if not deck.exists() or deck.stat().st_mtime < notebook.stat().st_mtime:
+        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `make slides`")
+    nb = nbformat.read(notebook, as_version=4)
+    view = DeckPage(chromium_browser, deck)
+    try:
+        page = view.page
+        # reveal.js laid the slides out at its size, scaled into the window.
+        total = page.evaluate("() => Reveal.getTotalSlides()")
+        assert total >= 2, f"{deck.name}: {total} slide(s)"
+        box = page.evaluate(
+            "() => { const r = Reveal.getCurrentSlide().getBoundingClientRect();"
+            " return [r.width, r.height, getComputedStyle(Reveal.getCurrentSlide()).display]; }"
+        )
+        assert box[0] > 300 and box[1] > 100 and box[2] != "none", box
+        assert page.evaluate("() => Reveal.getConfig().width") == 960
+
+        # MathJax typeset everything, with its own (local) fonts.
+        text = page.evaluate(VISIBLE_TEXT_JS)
+        leftovers = sorted({m.group(0) for m in RAW_TEX.finditer(text)})
+        assert not leftovers, f"{deck.name}: raw TeX left in the slides: {leftovers}"
+        assert "Math Processing Error" not in text
+        assert page.evaluate("() => document.querySelectorAll('.mjx-merror').length") == 0
+        if markdown_has_math(nb):
+            assert page.evaluate("() => document.querySelectorAll('.mjx-chtml').length") > 0
+            fonts = page.evaluate(
+                "() => [...document.fonts].filter(f => f.family.startsWith('MJXc-TeX'))"
+                ".map(f => f.status)"
+            )
+            assert "loaded" in fonts, f"{deck.name}: MathJax's fonts did not load: {fonts}"
+
+        view.show(0, 0)
+        page.screenshot(path=str(screenshots / f"{notebook.stem}-title.png"))
+        first_math = page.evaluate(FIRST_MATH_SLIDE_JS)
+        if markdown_has_math(nb):
+            assert first_math is not None, f"{deck.name}: no slide shows typeset math"
+        if first_math is not None:
+            h, v, fragments = first_math
+            view.show(h, v, fragments - 1 if fragments else None)
+            page.screenshot(path=str(screenshots / f"{notebook.stem}-math.png"))
+
+        assert not view.remote, f"{deck.name} asked the network for {view.remote}"
+        assert not view.problems, f"{deck.name}: {view.problems}"
+    finally:
+        view.close()
+
+
+def test_speaker_view_shows_the_notes(chromium_browser, screenshots):
+    with_notes = [
+        nb for nb in NOTEBOOKS
+        if any(c.metadata.get("slideshow", {}).get("slide_type") == "notes"
+               for c in nbformat.read(nb, as_version=4).cells)
+    ]
+    if not with_notes:
+        pytest.skip("no notebook has speaker notes yet")
+    notebook = with_notes[0]
+    deck = BUILD / build_slides.deck_name(notebook)
+    if not deck.exists():
+        skip_or_fail(f"{deck.name} is missing: run `make slides`")
+    view = DeckPage(chromium_browser, deck)
+    try:
+        # The first slide that has notes, and its notes' first words.
+        h, v, words = view.page.evaluate(
+            """() => {
+              const aside = document.querySelector('aside.notes');
+              const slide = aside.closest('section');
+              const idx = Reveal.getIndices(slide);
+              return [idx.h, idx.v || 0, aside.textContent.trim().split(/\\s+/).slice(0, 4)];
+            }"""
+        )
+        view.show(h, v)
+        with view.page.expect_popup(timeout=15_000) as popup_info:
+            view.page.keyboard.press("s")
+        popup = popup_info.value
+        popup.wait_for_load_state()
+        popup.wait_for_function(
+            "words => document.body && document.body.innerText.includes(words.join(' '))",
+            arg=words, timeout=15_000,
+        )
+        popup.set_viewport_size(VIEWPORT)
+        popup.wait_for_timeout(500)
+        popup.screenshot(path=str(screenshots / f"{notebook.stem}-speaker-view.png"))
+        popup.close()
+        assert not view.remote, view.remote
+    finally:
+        view.close()
+
+
+# -- JupyterLab ------------------------------------------------------------------
+
+EULER = "01-euler-angles.ipynb"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def jupyterlab(tmp_path_factory):
+    """A JupyterLab server on loopback, in a throwaway copy of the notebooks."""
+    if not (ROOT / "notebooks" / EULER).exists():
+        pytest.skip(f"notebooks/{EULER} has not landed yet: the JupyterLab widget test "
+                    "waits for it")
+    base = tmp_path_factory.mktemp("lab")
+    work = base / "notebooks"
+    shutil.copytree(ROOT / "notebooks", work,
+                    ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    settings = base / "settings"
+    # Render every cell (no virtual scrolling), start the kernel without asking,
+    # fetch no news.
+    for plugin, values in {
+        "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {
+            "windowingMode": "none", "autoStartDefaultKernel": True},
+        "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {
+            "fetchNews": "false", "checkForUpdates": False},
+    }.items():
+        path = settings / plugin
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(values))
+    port, token = free_port(), os.urandom(12).hex()
+    env = dict(os.environ,
+               JUPYTERLAB_SETTINGS_DIR=str(settings),
+               JUPYTERLAB_WORKSPACES_DIR=str(base / "workspaces"),
+               JUPYTER_CONFIG_DIR=str(base / "config"),
+               JUPYTER_RUNTIME_DIR=str(base / "runtime"),
+               MPLBACKEND="")
+    env.pop("MPLBACKEND")
+    log = open(base / "jupyterlab.log", "w")  # noqa: SIM115 - closed below
+    process = subprocess.Popen(
+        [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
+         "--ip=127.0.0.1", f"--port={port}", "--ServerApp.port_retries=0",
+         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={work}",
+         "--LabApp.expose_app_in_browser=True", "--LabApp.news_url=",
+         "--ServerApp.disable_check_xsrf=False"],
+        cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT,
+    )
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 90
+    while True:
+        try:
+            urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=2)
+            break
+        except OSError:
+            if process.poll() is not None or time.monotonic() > deadline:
+                process.kill()
+                log.close()
+                pytest.fail("JupyterLab did not start:\n" + (base / "jupyterlab.log").read_text())
+            time.sleep(0.5)
+    yield url, token, work
+    process.terminate()
+    try:
+        process.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        process.kill()
+    log.close()
+
+
+# Every code cell of the open notebook: its tags and the types of its outputs.
+CELLS_JS = """
+() => {
+  const panel = window.jupyterapp.shell.currentWidget;
+  const cells = panel.content.model.cells;
+  const out = [];
+  for (let i = 0; i < cells.length; i++) {
+    const cell = cells.get(i);
+    if (cell.type !== 'code') continue;
+    const outputs = [];
+    for (let k = 0; k < cell.outputs.length; k++) {
+      const o = cell.outputs.get(k).toJSON();
+      outputs.push([o.output_type, o.output_type === 'error' ? o.ename + ': ' + o.evalue : '']);
+    }
+    out.push({tags: cell.getMetadata('tags') || [], count: cell.executionCount,
+              outputs: outputs});
+  }
+  return out;
+}
+"""
+
+
+def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_browser,
+                                                           screenshots):
+    url, token, work = jupyterlab
+    context = chromium_browser.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    problems = []
+    page.on("pageerror", lambda err: problems.append(f"page error: {err}"))
+    try:
+        page.goto(f"{url}/lab/tree/{EULER}?token={token}")
+        page.wait_for_function(
+            "() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
+            " && window.jupyterapp.shell.currentWidget.sessionContext"
+            " && window.jupyterapp.shell.currentWidget.sessionContext.session"
+            " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel",
+            timeout=90_000,
+        )
+        page.evaluate(
+            "() => window.jupyterapp.shell.currentWidget.sessionContext.ready"
+        )
+        page.evaluate(
+            "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
+        )
+        page.wait_for_function(
+            """() => {
+              const p = window.jupyterapp.shell.currentWidget;
+              const cells = p.content.model.cells;
+              let pending = false;
+              for (let i = 0; i < cells.length; i++) {
+                const c = cells.get(i);
+                if (c.type === 'code' && c.sharedModel.getSource().trim()
+                    && c.executionCount === null) pending = true;
+              }
+              return !pending && p.sessionContext.session.kernel.status === 'idle';
+            }""",
+            timeout=180_000, polling=500,
+        )
+        cells = page.evaluate(CELLS_JS)
+        errors = [
+            (i, o[1]) for i, c in enumerate(cells) for o in c["outputs"]
+            if o[0] == "error" and "raises-exception" not in c["tags"]
+        ]
+        assert not errors, f"{EULER} raised in JupyterLab: {errors}"
+        assert page.locator("text=Error displaying widget").count() == 0
+
+        # The Euler-angle widget: an interact with sliders drawing a figure.
+        widget = page.locator(".widget-interact").filter(has=page.locator(".widget-slider")).filter(
+            has=page.locator("img")).first
+        widget.scroll_into_view_if_needed(timeout=30_000)
+        image = widget.locator("img").first
+        image.wait_for(timeout=30_000)
+        before = image.get_attribute("src")
+        page.screenshot(path=str(screenshots / "jupyterlab-01-widget-before.png"))
+        handle = widget.locator(".noUi-handle").first
+        handle.focus()
+        for _ in range(8):
+            handle.press("ArrowRight")
+        after, deadline = before, time.monotonic() + 60
+        while after == before and time.monotonic() < deadline:
+            page.wait_for_timeout(250)
+            images = widget.locator("img")
+            after = images.first.get_attribute("src") if images.count() else before
+        assert after != before, "the figure did not change when the slider moved"
+        # Let the kernel catch up with the last key press before the screenshot.
+        page.wait_for_function(
+            "() => window.jupyterapp.shell.currentWidget.sessionContext.session"
+            ".kernel.status === 'idle'", timeout=60_000, polling=250,
+        )
+        page.wait_for_timeout(500)
+        page.screenshot(path=str(screenshots / "jupyterlab-01-widget-after.png"))
+        widget_errors = widget.locator(
+            ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
+        )
+        assert widget_errors.count() == 0, widget_errors.first.inner_text()
+        assert not [p for p in problems if "widget" in p.lower()], problems
+    finally:
+        context.close()
+    # The committed notebooks are untouched: the server ran in a copy.
+    assert work != ROOT / "notebooks"

@@ -1,0 +1,209 @@
+"""The lecture decks built by ``make slides`` (tools/build_slides.py): offline and complete.
+
+These tests read ``lecture/build/``; ``make test`` builds it first (``make
+slides``).  Run alone, without a build, they skip and say so (a failure when
+ROTATIONS_REQUIRE_BROWSER is set, as in CI).  The browser checks of the same
+decks are in test_browser.py.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import unquote, urlsplit
+
+import build_slides
+import nbformat
+import pytest
+from conftest import skip_or_fail
+
+ROOT = Path(__file__).resolve().parent.parent
+BUILD = build_slides.OUT
+NOTEBOOKS = build_slides.notebook_paths()
+
+
+def deck_path(notebook: Path) -> Path:
+    return BUILD / build_slides.deck_name(notebook)
+
+
+def require_deck(notebook: Path) -> Path:
+    path = deck_path(notebook)
+    if not path.exists() or path.stat().st_mtime < notebook.stat().st_mtime:
+        skip_or_fail(f"{path.name} is missing or older than {notebook.name}: run `make slides`")
+    return path
+
+
+class _Resources(HTMLParser):
+    """The scripts, style sheets, images and links of a page."""
+
+    def __init__(self):
+        super().__init__()
+        self.loaded: list[str] = []  # what the page loads by itself
+        self.links: list[str] = []  # <a href>
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag in ("script", "img", "iframe", "source") and attrs.get("src"):
+            self.loaded.append(attrs["src"])
+        elif tag == "link" and attrs.get("href"):
+            self.loaded.append(attrs["href"])
+        elif tag == "a" and attrs.get("href"):
+            self.links.append(attrs["href"])
+
+
+def resources(path: Path) -> _Resources:
+    parser = _Resources()
+    parser.feed(path.read_text(encoding="utf-8"))
+    return parser
+
+
+# -- the build tool itself (no build needed) --------------------------------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        '<script src="https://cdn.example/x.js"></script>',
+        "<script type='text/javascript' src='//cdn.example/x.js'>",
+        '<link rel="stylesheet" href="http://cdn.example/x.css">',
+        "@import url(https://fonts.example/css?family=Lato);",
+        "src: url('https://fonts.example/a.woff')",
+        "import mermaid from 'https://cdn.example/mermaid.mjs';",
+    ],
+)
+def test_remote_resources_are_detected(text):
+    assert build_slides.remote_resources(text)
+
+
+def test_links_and_local_paths_are_not_remote_resources():
+    text = (
+        '<a href="https://github.com/computationalmodelling/nbval">nbval</a>'
+        '<script src="lib/require.js"></script><link rel="stylesheet" href="lib/x.css">'
+        "<p>see https://example.org</p>"
+    )
+    assert build_slides.remote_resources(text) == []
+
+
+def _tiny_notebook():
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}
+    title = nbformat.v4.new_markdown_cell("# A *tiny* deck\n\nwith $x^2$")
+    title.metadata["slideshow"] = {"slide_type": "slide"}
+    widget = nbformat.v4.new_code_cell("interact(f, angle=(0, 90))")
+    widget.outputs = [
+        nbformat.v4.new_output(
+            "display_data",
+            data={
+                "application/vnd.jupyter.widget-view+json": {
+                    "model_id": "abc", "version_major": 2, "version_minor": 0
+                },
+                "text/plain": "interactive(children=(IntSlider(value=45),))",
+            },
+        )
+    ]
+    figure = nbformat.v4.new_code_cell("plt.show()")
+    figure.outputs = [
+        nbformat.v4.new_output("display_data", data={"image/png": "iVBORw0KGgo=",
+                                                     "text/plain": "<Figure>"})
+    ]
+    notes = nbformat.v4.new_markdown_cell("Say this aloud.")
+    notes.metadata["slideshow"] = {"slide_type": "notes"}
+    nb.cells = [title, widget, figure, notes]
+    return nb
+
+
+def test_prepare_drops_widget_outputs_and_state_keeps_the_static_figure():
+    nb = build_slides.prepare(_tiny_notebook())
+    assert "widgets" not in nb.metadata
+    assert nb.cells[1].outputs == []
+    assert nb.cells[1].source.startswith("interact(")
+    assert nb.cells[2].outputs[0]["data"]["image/png"]
+    assert nb.metadata["title"] == "A tiny deck"
+
+
+def test_a_deck_is_offline_and_has_its_notes(tmp_path):
+    source = tmp_path / "99-tiny.ipynb"
+    nbformat.write(_tiny_notebook(), source)
+    deck = build_slides.build_deck(source, tmp_path)
+    text = deck.read_text(encoding="utf-8")
+    assert build_slides.remote_resources(text) == []
+    assert '<aside class="notes">' in text and "Say this aloud." in text
+    assert "widget-view+json" not in text and "interactive(children" not in text
+    assert "data:image/png;base64,iVBORw0KGgo=" in text
+    loaded = resources(deck).loaded
+    assert "lib/require.js" in loaded and "lib/jquery.min.js" in loaded
+    assert any(src.startswith("lib/mathjax/MathJax.js") for src in loaded)
+    assert "lib/reveal.js/plugin/notes/notes.js" in text
+
+
+def test_the_pinned_javascript_has_the_versions_the_template_needs():
+    package = json.loads((ROOT / "lecture" / "package.json").read_text(encoding="utf-8"))
+    lock = json.loads((ROOT / "lecture" / "package-lock.json").read_text(encoding="utf-8"))
+    deps = package["dependencies"]
+    assert set(deps) == set(build_slides.REQUIRED_MAJOR)
+    for name, major in build_slides.REQUIRED_MAJOR.items():
+        assert re.fullmatch(r"\d+\.\d+\.\d+", deps[name]), f"{name} is not pinned: {deps[name]}"
+        assert deps[name].split(".")[0] == major, f"{name} {deps[name]}: needs {major}.x"
+        assert lock["packages"][f"node_modules/{name}"]["version"] == deps[name]
+    assert "://" not in json.dumps(lock), "the lock file names a download address"
+
+
+# -- the built decks (make slides) -------------------------------------------
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_every_deck_is_offline(notebook):
+    deck = require_deck(notebook)
+    text = deck.read_text(encoding="utf-8")
+    remote = build_slides.remote_resources(text)
+    assert not remote, f"{deck.name} loads from the network: {remote[:3]}"
+    for ref in resources(deck).loaded:
+        parts = urlsplit(ref)
+        assert not parts.scheme or parts.scheme == "data", f"{deck.name} loads {ref}"
+        if parts.scheme == "data":
+            continue
+        target = BUILD / unquote(parts.path)
+        assert target.exists(), f"{deck.name} loads {ref}, which is not in {BUILD.name}/"
+
+
+def test_the_local_style_sheets_fetch_nothing_remote():
+    if not (BUILD / "lib").exists():
+        skip_or_fail("lecture/build/lib is missing: run `make slides`")
+    for css in (BUILD / "lib").rglob("*.css"):
+        assert build_slides.remote_resources(css.read_text(encoding="utf-8")) == [], css.name
+        for ref in re.findall(r"url\(\s*['\"]?([^'\")]+)", css.read_text(encoding="utf-8")):
+            if not ref.startswith("data:"):
+                assert (css.parent / ref.split("?")[0].split("#")[0]).exists(), (css.name, ref)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_deck_has_speaker_notes_and_no_widget_left(notebook):
+    deck = require_deck(notebook)
+    text = deck.read_text(encoding="utf-8")
+    nb = nbformat.read(notebook, as_version=4)
+    notes = [c for c in nb.cells if c.metadata.get("slideshow", {}).get("slide_type") == "notes"]
+    assert text.count('<aside class="notes">') == len(notes)
+    assert "lib/reveal.js/plugin/notes/notes.js" in text and "RevealNotes" in text
+    assert "widget-view+json" not in text, "a widget output is left in the deck"
+    assert "html-manager" not in text, "the widget renderer would be loaded"
+    # The static figures (every PNG outside widget outputs) are all there.
+    pngs = [
+        o for c in build_slides.prepare(nb).cells if c.cell_type == "code"
+        for o in c.outputs if "image/png" in o.get("data", {})
+    ]
+    assert text.count("data:image/png;base64,") >= len(pngs)
+
+
+def test_index_links_every_deck_in_course_order():
+    index = BUILD / "index.html"
+    if not index.exists():
+        skip_or_fail("lecture/build/index.html is missing: run `make slides`")
+    links = resources(index).links
+    expected = [build_slides.deck_name(nb) for nb in NOTEBOOKS]
+    assert links == expected, "run `make slides` to rebuild the index"
+    assert build_slides.remote_resources(index.read_text(encoding="utf-8")) == []
+    for notebook in NOTEBOOKS:
+        title = build_slides.notebook_title(nbformat.read(notebook, as_version=4))
+        assert title and title in index.read_text(encoding="utf-8")

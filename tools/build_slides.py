@@ -1,0 +1,326 @@
+"""Build the lecture decks: one offline reveal.js deck per notebook, and an index.
+
+Usage (from the repository root, or through ``make slides``, which first
+installs the pinned JavaScript of ``lecture/package.json`` with ``npm ci``)::
+
+    python tools/build_slides.py                        # every notebook
+    python tools/build_slides.py notebooks/03-*.ipynb   # some of them
+    python tools/build_slides.py --out /some/dir        # elsewhere than lecture/build
+
+Each deck is made by nbconvert's reveal template (through the course's
+template ``lecture/templates/rotations-reveal``) from the notebook as
+committed, outputs included: nothing is re-executed.  Every script and style
+sheet is a local copy under ``lib/`` beside the decks (reveal.js 4, MathJax 2,
+require.js, jQuery, copied from ``lecture/node_modules``), so the folder works
+offline, from ``file://`` or any static web server; the build fails if any
+``http(s)://`` script or style sheet is left in a deck.
+
+Outputs that load a known CDN file get the local copy instead (matplotlib's
+animations and font-awesome 4, see ``OUTPUT_REWRITES``).
+
+Widgets: a widget needs a kernel, and the notebooks put a static figure next
+to every widget, so the slide build drops the widget outputs
+(``application/vnd.jupyter.widget-view+json``) and the notebook's saved widget
+state; the widget cell's code stays on its slide, the static figure beside it
+shows what it draws.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import html
+import json
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import nbformat
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = ROOT / "notebooks"
+LECTURE = ROOT / "lecture"
+NODE_MODULES = LECTURE / "node_modules"
+TEMPLATES = LECTURE / "templates"
+TEMPLATE = "rotations-reveal"
+OUT = LECTURE / "build"
+DECK_SUFFIX = ".slides.html"
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+# The major versions nbconvert's reveal template works with (reveal.js 5 and
+# MathJax 3 break it).
+REQUIRED_MAJOR = {
+    "reveal.js": "4", "mathjax": "2", "requirejs": "2", "jquery": "3", "font-awesome": "4",
+}
+
+# What the decks load: (source under lecture/node_modules, destination under lib/).
+ASSETS = [
+    ("reveal.js/dist/reveal.js", "reveal.js/dist/reveal.js"),
+    ("reveal.js/dist/reveal.css", "reveal.js/dist/reveal.css"),
+    ("reveal.js/dist/theme/white.css", "reveal.js/dist/theme/white.css"),
+    ("reveal.js/dist/theme/fonts/source-sans-pro", "reveal.js/dist/theme/fonts/source-sans-pro"),
+    ("reveal.js/plugin/notes", "reveal.js/plugin/notes"),
+    ("reveal.js/LICENSE", "reveal.js/LICENSE"),
+    ("requirejs/require.js", "require.js"),
+    ("jquery/dist/jquery.min.js", "jquery.min.js"),
+    ("mathjax/MathJax.js", "mathjax/MathJax.js"),
+    ("mathjax/LICENSE", "mathjax/LICENSE"),
+    ("mathjax/config/TeX-AMS_CHTML-full.js", "mathjax/config/TeX-AMS_CHTML-full.js"),
+    ("mathjax/config/Safe.js", "mathjax/config/Safe.js"),
+    ("mathjax/config/local", "mathjax/config/local"),
+    ("mathjax/extensions", "mathjax/extensions"),
+    ("mathjax/jax/input/TeX", "mathjax/jax/input/TeX"),
+    ("mathjax/jax/output/CommonHTML", "mathjax/jax/output/CommonHTML"),
+    ("mathjax/jax/element", "mathjax/jax/element"),
+    ("mathjax/fonts/HTML-CSS/TeX/woff", "mathjax/fonts/HTML-CSS/TeX/woff"),
+    ("mathjax/fonts/HTML-CSS/TeX/otf", "mathjax/fonts/HTML-CSS/TeX/otf"),
+    ("mathjax/localization", "mathjax/localization"),
+    ("font-awesome/css/font-awesome.min.css", "font-awesome/css/font-awesome.min.css"),
+    ("font-awesome/fonts", "font-awesome/fonts"),
+]
+
+# CDN addresses that notebook outputs themselves contain, and their local copy:
+# matplotlib's animations (FuncAnimation.to_jshtml) draw their buttons with
+# font-awesome 4 from a CDN.
+OUTPUT_REWRITES = [
+    (re.compile(r"(?:https?:)?//[^\s\"'<>]*/font-awesome/4\.[0-9.]+/css/font-awesome(?:\.min)?\.css"),
+     "lib/font-awesome/css/font-awesome.min.css"),
+]
+
+# nbconvert's SlidesExporter options: every URL points into lib/.
+EXPORTER_OPTIONS = {
+    "reveal_url_prefix": "lib/reveal.js",
+    "require_js_url": "lib/require.js",
+    "jquery_url": "lib/jquery.min.js",
+    "mathjax_url": "lib/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe",
+    "jupyter_widgets_base_url": "lib/",
+    "reveal_theme": "white",
+    "reveal_transition": "slide",
+    "reveal_number": "c/t",
+    "reveal_scroll": True,
+    "exclude_input_prompt": True,
+    "exclude_output_prompt": True,
+}
+
+# A script or style sheet fetched from another host: <script src=...>,
+# <link href=...>, CSS @import / url(...), a JS module import.
+_REMOTE = re.compile(
+    r"""<script\b[^>]*\bsrc\s*=\s*["']?\s*(?:https?:)?//[^\s"'>]*"""
+    r"""|<link\b[^>]*\bhref\s*=\s*["']?\s*(?:https?:)?//[^\s"'>]*"""
+    r"""|@import\s+(?:url\()?\s*["']?\s*(?:https?:)?//[^\s"')]*"""
+    r"""|url\(\s*["']?\s*(?:https?:)?//[^\s"')]*"""
+    r"""|\bimport\s[^;'"]*\bfrom\s*["']\s*(?:https?:)?//[^\s"']*"""
+    r"""|\bimport\s*\(\s*["']\s*(?:https?:)?//[^\s"']*""",
+    re.IGNORECASE,
+)
+
+
+class BuildError(RuntimeError):
+    """The decks cannot be built; the message says why and what to do."""
+
+
+def remote_resources(text: str) -> list[str]:
+    """The remote scripts and style sheets that an HTML or CSS text would load."""
+    return [m.group(0) for m in _REMOTE.finditer(text)]
+
+
+def notebook_paths() -> list[Path]:
+    """The course's notebooks, in course order (their NN- prefix)."""
+    return sorted(NOTEBOOKS.glob("[0-9][0-9]-*.ipynb"))
+
+
+def deck_name(notebook: Path) -> str:
+    return notebook.stem + DECK_SUFFIX
+
+
+def notebook_title(nb) -> str:
+    """The first level-1 heading of the notebook, as plain text."""
+    for cell in nb.cells:
+        if cell.cell_type != "markdown":
+            continue
+        for line in cell.source.splitlines():
+            if line.startswith("# "):
+                return re.sub(r"[*_`]", "", line[2:]).strip()
+    return ""
+
+
+def check_node_modules(node_modules: Path = NODE_MODULES) -> dict[str, str]:
+    """The installed versions of the decks' JavaScript; fails with a hint if absent."""
+    versions = {}
+    for package, major in REQUIRED_MAJOR.items():
+        meta = node_modules / package / "package.json"
+        if not meta.exists():
+            raise BuildError(
+                f"{package} is not installed in lecture/node_modules: run `make slides` "
+                "(or `npm ci` in lecture/) first"
+            )
+        version = json.loads(meta.read_text(encoding="utf-8"))["version"]
+        if version.split(".")[0] != major:
+            raise BuildError(
+                f"{package} {version} is installed, the decks need {package} {major}.x "
+                "(nbconvert's reveal template): see lecture/package.json"
+            )
+        versions[package] = version
+    return versions
+
+
+def copy_assets(out: Path, node_modules: Path = NODE_MODULES) -> None:
+    """Copy the decks' scripts, styles and fonts into ``out/lib``."""
+    lib = out / "lib"
+    if lib.exists():
+        shutil.rmtree(lib)
+    for source, dest in ASSETS:
+        src, dst = node_modules / source, lib / dest
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, dst)
+        else:
+            shutil.copy2(src, dst)
+
+
+def prepare(nb):
+    """A copy of the notebook ready for the slides: widget outputs and state dropped."""
+    nb = copy.deepcopy(nb)
+    nb.metadata.pop("widgets", None)
+    title = notebook_title(nb)
+    if title:
+        nb.metadata["title"] = title
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        cell.outputs = [o for o in cell.outputs if WIDGET_VIEW not in o.get("data", {})]
+        for output in cell.outputs:
+            data = output.get("data", {})
+            if "text/html" in data:
+                data["text/html"] = localize(data["text/html"])
+    return nb
+
+
+def localize(html_text) -> str:
+    """An HTML output with the known CDN addresses replaced by their local copy."""
+    if isinstance(html_text, list):
+        html_text = "".join(html_text)
+    for pattern, local in OUTPUT_REWRITES:
+        html_text = pattern.sub(local, html_text)
+    return html_text
+
+
+def make_exporter():
+    from nbconvert import SlidesExporter
+    from traitlets.config import Config
+
+    config = Config()
+    config.SlidesExporter.extra_template_basedirs = [str(TEMPLATES)]
+    config.SlidesExporter.template_name = TEMPLATE
+    for key, value in EXPORTER_OPTIONS.items():
+        setattr(config.SlidesExporter, key, value)
+    return SlidesExporter(config=config)
+
+
+def build_deck(notebook: Path, out: Path, exporter=None) -> Path:
+    """Write the deck of one notebook into ``out``; return its path."""
+    exporter = exporter or make_exporter()
+    nb = prepare(nbformat.read(notebook, as_version=4))
+    body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": notebook.stem}})
+    remote = remote_resources(body)
+    if remote:
+        raise BuildError(
+            f"{notebook.name}: the deck would load from the network: " + "; ".join(remote[:5])
+        )
+    path = out / deck_name(notebook)
+    path.write_text(body, encoding="utf-8")
+    return path
+
+
+INDEX_TEMPLATE = """<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>3-D rotations: the lecture decks</title>
+<style>
+body {{ font-family: "Source Sans Pro", Helvetica, Arial, sans-serif; max-width: 46em;
+       margin: 2em auto; padding: 0 1em; color: #222; line-height: 1.45; }}
+h1 {{ font-weight: 600; }}
+ol {{ padding-left: 0; list-style: none; }}
+li {{ margin: 0.5em 0; font-size: 1.15em; }}
+li .nn {{ display: inline-block; width: 2.2em; color: #888; font-variant-numeric: tabular-nums; }}
+a {{ color: #2a76dd; text-decoration: none; }}
+a:hover {{ text-decoration: underline; }}
+.keys {{ color: #555; font-size: 0.95em; border-top: 1px solid #ddd; margin-top: 2em;
+         padding-top: 0.5em; }}
+kbd {{ border: 1px solid #bbb; border-radius: 3px; padding: 0 0.3em; font-size: 0.9em; }}
+</style>
+</head>
+<body>
+<h1>3-D rotations, from complex numbers to quaternions</h1>
+<p>The lecture decks, in course order. Each deck is a notebook of the course
+shown as slides; the notebooks themselves run in JupyterLab.</p>
+<ol class="decks">
+{items}
+</ol>
+<p class="keys">In a deck: <kbd>&rarr;</kbd>/<kbd>Space</kbd> next,
+<kbd>&larr;</kbd> previous, <kbd>S</kbd> speaker view with the notes,
+<kbd>F</kbd> full screen, <kbd>Esc</kbd> overview of the slides.
+To print a deck or save it as PDF, open it with <code>?print-pdf</code>
+after its file name and print.</p>
+</body>
+</html>
+"""
+
+
+def build_index(out: Path, notebooks: list[Path]) -> Path:
+    """Write ``out/index.html`` linking the decks that exist, in course order."""
+    items = []
+    for notebook in notebooks:
+        deck = out / deck_name(notebook)
+        if not deck.exists():
+            continue
+        title = notebook_title(nbformat.read(notebook, as_version=4)) or notebook.stem
+        number = notebook.stem[:2]
+        items.append(
+            f'<li><span class="nn">{number}</span>'
+            f'<a href="{html.escape(deck.name)}">{html.escape(title)}</a></li>'
+        )
+    path = out / "index.html"
+    path.write_text(INDEX_TEMPLATE.format(items="\n".join(items)), encoding="utf-8")
+    return path
+
+
+def build(notebooks=None, out: Path = OUT, node_modules: Path = NODE_MODULES) -> list[Path]:
+    """Build the decks of ``notebooks`` (default: all) and the index into ``out``."""
+    check_node_modules(node_modules)
+    notebooks = [Path(p) for p in notebooks] if notebooks else notebook_paths()
+    if not notebooks:
+        raise BuildError("no notebook to build: notebooks/NN-*.ipynb is empty")
+    out.mkdir(parents=True, exist_ok=True)
+    copy_assets(out, node_modules)
+    exporter = make_exporter()
+    decks = [build_deck(nb, out, exporter) for nb in notebooks]
+    build_index(out, sorted(set(notebook_paths()) | {p.resolve() for p in notebooks},
+                            key=lambda p: p.name))
+    return decks
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("notebooks", nargs="*", type=Path,
+                        help="notebooks to turn into decks (default: all in notebooks/)")
+    parser.add_argument("--out", type=Path, default=OUT,
+                        help="output folder (default: lecture/build)")
+    args = parser.parse_args(argv)
+    try:
+        decks = build(args.notebooks, args.out.resolve())
+    except BuildError as err:
+        print(f"build_slides: {err}", file=sys.stderr)
+        return 1
+    for deck in decks:
+        print(f"{deck.name}")
+    print(f"{len(decks)} deck(s) and index.html in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
