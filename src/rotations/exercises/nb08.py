@@ -1,0 +1,217 @@
+"""Exercises of notebook 08-cost-and-performance: count, weigh, decide."""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+from ..cost import OpCount, count_ops
+from ..quaternion import Quaternion
+from . import Mistake, call, describe_value, exercise
+
+NOTEBOOK = "08-cost-and-performance"
+
+
+# ----------------------------------------------------------------------
+# 08-z-product-count
+# ----------------------------------------------------------------------
+def _z_product_cost():
+    """The count of the product of two rotations about z, from the formula."""
+    import sympy
+
+    w1, z1, w2, z2 = sympy.symbols("w1 z1 w2 z2", real=True)
+    return count_ops(Quaternion(w1, 0, 0, z1) * Quaternion(w2, 0, 0, z2))
+
+
+def _as_pair(answer):
+    if isinstance(answer, OpCount):
+        return answer.mul, answer.add
+    if (
+        isinstance(answer, (tuple, list))
+        and len(answer) == 2
+        and all(isinstance(a, numbers.Integral) and not isinstance(a, bool) for a in answer)
+    ):
+        return int(answer[0]), int(answer[1])
+    raise Mistake(
+        "give a pair of integers (multiplications, additions), e.g. (16, 12), "
+        f"or the OpCount that count_ops returns; got {describe_value(answer)}"
+    )
+
+
+@exercise(
+    "08-z-product-count",
+    notebook=NOTEBOOK,
+    prompt="How many multiplications and additions does the product of two rotations "
+    "about z, (w1 + z1 k)(w2 + z2 k), cost? Answer (mul, add).",
+    solution=(4, 2),
+    mistakes=[
+        ((16, 12), "general product"),
+        ((2, 4), "swapped"),
+        ((4, 4), "one addition"),
+        ("4 mul + 2 add", "pair of integers"),
+    ],
+)
+def _z_product(answer):
+    cost = _z_product_cost()
+    expected = (cost.mul, cost.add)
+    got = _as_pair(answer)
+    if got == expected:
+        return
+    if got == (16, 12):
+        raise Mistake(
+            "(16, 12) is the cost of a general product; here x = y = 0 in both "
+            "factors, so most of the sixteen terms vanish: count the terms left"
+        )
+    if got == expected[::-1]:
+        raise Mistake(
+            f"you swapped the two numbers: the answer is (multiplications, additions), "
+            f"got {got}"
+        )
+    if got[0] == expected[0] and got[1] == 2 * expected[1]:
+        raise Mistake(
+            f"the multiplications are right ({got[0]}), but a sum of two terms takes "
+            "one addition, not two"
+        )
+    raise Mistake(
+        f"expected {expected[0]} multiplications and {expected[1]} additions, got {got}: "
+        "write the product with Quaternion on SymPy symbols and count the terms "
+        "(count_ops does it)"
+    )
+
+
+# ----------------------------------------------------------------------
+# 08-memory
+# ----------------------------------------------------------------------
+_SHAPES = {
+    "matrix": (3, 3),
+    "quaternion": (4,),
+    "axis-angle": (4,),
+    "rotation vector": (3,),
+}
+
+
+def _memory(n, representation, dtype):
+    numbers_per_rotation = {"matrix": 9, "quaternion": 4, "axis-angle": 4,
+                            "rotation vector": 3}[representation]
+    return n * numbers_per_rotation * np.dtype(dtype).itemsize
+
+
+_MEMORY_CASES = [
+    (1000, "quaternion", np.float64),
+    (1000, "matrix", np.float64),
+    (250, "axis-angle", np.float64),
+    (250, "rotation vector", np.float64),
+    (10**6, "quaternion", np.float32),
+    (10**6, "matrix", np.float32),
+]
+
+
+@exercise(
+    "08-memory",
+    notebook=NOTEBOOK,
+    prompt="Write memory(n, representation, dtype) returning the bytes that n rotations "
+    "take in an array of that dtype.",
+    solution=_memory,
+    mistakes=[
+        (lambda n, r, d: n * {"matrix": 9, "quaternion": 4, "axis-angle": 4,
+                              "rotation vector": 3}[r], "not bytes"),
+        (lambda n, r, d: n * {"matrix": 16, "quaternion": 4, "axis-angle": 4,
+                              "rotation vector": 3}[r] * 8, "9 numbers"),
+        (lambda n, r, d: n * {"matrix": 9, "quaternion": 4, "axis-angle": 3,
+                              "rotation vector": 3}[r] * 8, "axis-angle stores"),
+        (lambda n, r, d: n * {"matrix": 9, "quaternion": 4, "axis-angle": 4,
+                              "rotation vector": 4}[r] * 8, "rotation vector stores"),
+        (lambda n, r, d: n * {"matrix": 9, "quaternion": 4, "axis-angle": 4,
+                              "rotation vector": 3}[r] * 8, "takes 4 bytes"),
+    ],
+)
+def _memory_check(answer):
+    for n, rep, dtype in _MEMORY_CASES:
+        expected = np.empty((n, *_SHAPES[rep]), dtype=dtype).nbytes
+        got = call(answer, n, rep, dtype,
+                   what=f"memory({n}, {rep!r}, np.{np.dtype(dtype).name})")
+        if isinstance(got, (bool, np.bool_)) or not isinstance(got, (numbers.Integral,
+                                                                      numbers.Real)):
+            raise Mistake(f"memory({n}, {rep!r}, ...) should be a number of bytes, "
+                          f"got {describe_value(got)}")
+        if got == expected:
+            continue
+        context = f"memory({n}, {rep!r}, np.{np.dtype(dtype).name}): expected " \
+                  f"{expected} bytes, got {describe_value(got)}"
+        size = np.dtype(dtype).itemsize
+        if got * size == expected:
+            raise Mistake(f"{context}: that is the count of numbers, not bytes; "
+                          f"multiply by the size of one number (np.dtype(dtype).itemsize)")
+        if size == 4 and got == 2 * expected:
+            raise Mistake(f"{context}: a float32 number takes 4 bytes, not 8 "
+                          f"(use np.dtype(dtype).itemsize)")
+        per = got / (n * size)
+        if rep == "matrix" and per == 16:
+            raise Mistake(f"{context}: a rotation matrix is 3x3, 9 numbers (a 4x4 "
+                          f"homogeneous matrix also holds a translation)")
+        if rep == "axis-angle" and per == 3:
+            raise Mistake(f"{context}: axis-angle stores the unit axis (3 numbers) and "
+                          f"the angle (1); 3 numbers is the rotation vector angle * axis")
+        if rep == "rotation vector" and per == 4:
+            raise Mistake(f"{context}: a rotation vector stores only angle * axis, "
+                          f"3 numbers")
+        raise Mistake(context)
+
+
+# ----------------------------------------------------------------------
+# 08-break-even
+# ----------------------------------------------------------------------
+def _break_even(convert, direct, matrix):
+    if direct <= matrix:
+        raise ValueError("converting never pays off when the matrix is not cheaper per vector")
+    n = 1
+    while convert + n * matrix >= n * direct:
+        n += 1
+    return n
+
+
+_BREAK_EVEN_CASES = [(100, 30, 15), (30, 30, 15), (24, 30, 15), (0, 30, 15), (45, 30, 15),
+                     (39, 28, 15)]
+
+
+def _ceil_ratio(convert, direct, matrix):
+    return -(-convert // (direct - matrix))
+
+
+@exercise(
+    "08-break-even",
+    notebook=NOTEBOOK,
+    prompt="Write break_even(convert, direct, matrix): the smallest number of vectors N "
+    "for which converting once and applying the matrix is strictly cheaper.",
+    solution=_break_even,
+    mistakes=[
+        (_ceil_ratio, "a tie"),
+        (lambda c, d, m: c // (d - m), "still costs more"),
+        (lambda c, d, m: c / (d - m) + 1, "an integer"),
+        (lambda c, d, m: 1, "still costs more"),
+    ],
+)
+def _break_even_check(answer):
+    for convert, direct, matrix in _BREAK_EVEN_CASES:
+        expected = _break_even(convert, direct, matrix)
+        shown = f"break_even({convert}, {direct}, {matrix})"
+        got = call(answer, convert, direct, matrix, what=shown)
+        if isinstance(got, bool) or not isinstance(got, numbers.Integral):
+            raise Mistake(f"{shown} should be an integer number of vectors, "
+                          f"got {describe_value(got)}")
+        got = int(got)
+        if got == expected:
+            continue
+        head = f"{shown}: expected {expected}, got {got}"
+        if got < 1:
+            raise Mistake(f"{head}: a number of vectors is at least 1")
+        conv, dir_ = convert + got * matrix, got * direct
+        costs = (f"at N = {got} converting costs {convert} + {got} x {matrix} = {conv} "
+                 f"operations and the direct formula {got} x {direct} = {dir_}")
+        if conv == dir_:
+            raise Mistake(f"{head}: {costs}, a tie: converting is not yet strictly cheaper")
+        if conv > dir_:
+            raise Mistake(f"{head}: {costs}, so converting still costs more")
+        raise Mistake(f"{head}: converting is already cheaper at N = {expected} "
+                      f"(the smallest such N is asked)")
