@@ -470,7 +470,8 @@ def test_slerp_all_single_and_extrapolation():
 # ----------------------------------------------------------------------
 # Layouts, sizes, out=
 # ----------------------------------------------------------------------
-def all_functions(q, q2, v, t, R):
+def all_functions(q2, v, t):
+    """Every function, as a function of one quaternion batch argument."""
     return {
         "multiply": lambda a: batch.multiply(a, q2),
         "multiply (right)": lambda a: batch.multiply(q2, a),
@@ -483,11 +484,11 @@ def all_functions(q, q2, v, t, R):
     }
 
 
-@pytest.mark.parametrize("n", [1, 2, 5])
+@pytest.mark.parametrize("n", [1, 2, 5, batch.BLOCK + 3])
 def test_non_contiguous_inputs_give_identical_results(n):
     rng = np.random.default_rng(14)
     q, q2, v, t = unit(rng, n), unit(rng, n), rng.normal(size=(n, 3)), rng.random(n)
-    for name, f in all_functions(q, q2, v, t, None).items():
+    for name, f in all_functions(q2, v, t).items():
         expected = f(q)
         for layout, a in layouts(q).items():
             np.testing.assert_array_equal(f(a), expected, err_msg=f"{name}, {layout}")
