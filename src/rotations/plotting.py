@@ -52,9 +52,18 @@ def _pyplot():
     return plt
 
 
+def _round_tick(limit):
+    """The largest of 1, 2, 5 times a power of ten not above ``limit``."""
+    step = 10.0 ** np.floor(np.log10(limit))
+    return float(next(m * step for m in (5, 2, 1) if m * step <= limit * (1 + 1e-12)))
+
+
 def new_3d_axes(ax=None, *, title=None, limit=1.2, figsize=(5, 5), elev=20, azim=35,
                 fig=None, position=111):
     """A 3-D axes with equal aspect, labelled x, y, z, limits ``[-limit, limit]``.
+
+    Each axis has three ticks, ``-t, 0, t`` with ``t`` a round number (1 for
+    limits from 1 to 2), so that small panels stay readable.
 
     Parameters
     ----------
@@ -83,6 +92,9 @@ def new_3d_axes(ax=None, *, title=None, limit=1.2, figsize=(5, 5), elev=20, azim
             ax = fig.add_subplot(position, projection="3d")
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-limit, limit)
+    ticks = [-_round_tick(limit), 0.0, _round_tick(limit)]  # three, not crowded
+    for setter in (ax.set_xticks, ax.set_yticks, ax.set_zticks):
+        setter(ticks)
     ax.set_box_aspect((1, 1, 1))
     ax.set_xlabel("x")
     ax.set_ylabel("y")
@@ -135,7 +147,7 @@ def draw_frame(ax, R=None, origin=(0.0, 0.0, 0.0), label=None, scale=1.0,
     return artists
 
 
-def unit_sphere(ax, alpha=0.12, color="0.6", resolution=24):
+def unit_sphere(ax, alpha=0.2, color="0.55", resolution=24):
     """A light wireframe unit sphere; returns the artist."""
     u = np.linspace(0, 2 * np.pi, 2 * resolution)
     v = np.linspace(0, np.pi, resolution)
@@ -181,7 +193,7 @@ def sphere_path(ax, points, label=None, color=None, method=None, marker_ends=Tru
     return line
 
 
-def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97):
+def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97, tol=1e-9):
     """The geometry of a three-ring gimbal set to Euler ``angles``.
 
     Ring ``n`` turns with the first ``n`` rotations of the (intrinsic)
@@ -190,13 +202,30 @@ def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97):
     extrinsic sequence ``"abc"`` is the gimbal of intrinsic ``"CBA"`` with the
     angles reversed.
 
+    Parameters
+    ----------
+    angles : array_like (3,)
+        Euler angles in radians, in the order of ``seq``.
+    seq : str
+        One of :data:`rotations.euler.SEQUENCES`.
+    radii : three floats
+        Radii of the outer, middle and inner rings.
+    n_points : int
+        Points per circle (the first and the last coincide).
+    tol : float
+        Tolerance of the lock test below.
+
     Returns
     -------
     dict
         ``"rings"``: array (3, n_points, 3), the circles from outer to inner;
         ``"normals"``: array (3, 3), unit normal of each ring's plane;
         ``"axles"``: array (3, 3), the unit axle of each ring's rotation;
-        ``"axes"``: the axis index (0, 1, 2) each ring turns about.
+        ``"axes"``: the axis index (0, 1, 2) each ring turns about;
+        ``"radii"``: the three radii;
+        ``"frame"``: the (3, 3) rotation of the body carried by the inner ring;
+        ``"locked"``: True when the outer and middle rings are coplanar
+        (their normals parallel within ``tol``): the gimbal lock.
     """
     axes, intrinsic = parse_sequence(seq)
     angles = [float(a) for a in np.asarray(angles, dtype=float).reshape(3)]
@@ -209,48 +238,150 @@ def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97):
     for n in range(3):
         frame = frame @ rot_axis(axes[n], angles[n])
         own = axes[n]
+        # The outer and middle rings carry the next axle; the inner ring,
+        # which carries the body, is drawn in the plane of its own axle and
+        # of the axis not used by the last two rotations.
         carried = axes[n + 1] if n < 2 else 3 - axes[2] - axes[1]
-        if carried == own:  # cannot happen for valid sequences; kept for safety
-            carried = (own + 1) % 3
         u, v = frame @ eye[own], frame @ eye[carried]
         rings.append(radii[n] * (np.outer(np.cos(s), u) + np.outer(np.sin(s), v)))
         normals.append(np.cross(u, v))
         axles.append(u)
+    normals = np.array(normals)
     return {
         "rings": np.array(rings),
-        "normals": np.array(normals),
+        "normals": normals,
         "axles": np.array(axles),
         "axes": tuple(axes),
+        "radii": tuple(float(r) for r in radii),
+        "frame": frame,
+        "locked": bool(np.linalg.norm(np.cross(normals[0], normals[1])) < tol),
     }
 
 
-def draw_gimbal(ax, angles, seq="ZYX", radii=(1.0, 0.82, 0.64), linewidth=3.0):
+#: Direction of the light that shades the gimbal's rings (world frame).
+_LIGHT = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
+_RING_NAMES = ("outer", "middle", "inner")
+
+
+def _shaded(color, shade):
+    """``color`` darkened for ``shade`` in [0, 1] (1: fully lit)."""
+    from matplotlib.colors import to_rgb
+
+    base = np.array(to_rgb(color))
+    return np.clip(base * (0.5 + 0.5 * shade) + 0.12 * (1 - shade), 0, 1)
+
+
+def draw_gimbal(ax, angles, seq="ZYX", radii=(1.0, 0.82, 0.64), linewidth=3.0, *,
+                width=0.06, axles=True, pins=True, body=False, alpha=1.0):
     """Draw the three nested rings of a gimbal set to Euler ``angles``.
 
-    Each ring is coloured by the axis it turns about (x red, y green, z
-    blue) and drawn with its axle.  At a gimbal lock (pitch +-90 degrees for
-    Tait-Bryan sequences) the outer and middle rings are coplanar.
+    Each ring turns about one axis of the sequence and is coloured by it
+    (x red, y green, z blue).  The outer ring turns about a fixed axle; each
+    ring carries, on two pins, the axle of the next one, and the inner ring
+    carries the body.  At a gimbal lock (pitch +-90 degrees for Tait-Bryan
+    sequences, 0 or 180 degrees for proper Euler ones) the outer and middle
+    rings are coplanar and the inner axle lies along the outer one.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    angles : array_like (3,)
+        Euler angles in radians, in the order of ``seq``.
+    seq : str
+        One of :data:`rotations.euler.SEQUENCES`.
+    radii : three floats
+        Radii of the outer, middle and inner rings.
+    linewidth : float
+        Width of the rings when they are drawn as lines (``width=0``).
+    width : float
+        Half-width of each ring's band, as a fraction of its radius; 0 draws
+        plain circles instead of shaded bands.
+    axles : bool
+        Draw each ring's rotation axis as a dotted line through the centre.
+    pins : bool
+        Draw the pins joining each ring to its parent (dark grey).
+    body : bool
+        Draw the body frame carried by the inner ring (see :func:`draw_frame`).
+    alpha : float
+        Opacity of the rings.
 
     Returns
     -------
     dict
-        ``"rings"``: the three ring lines; ``"axles"``: the three axle
-        lines; ``"geometry"``: the output of :func:`gimbal_rings`.
+        ``"rings"``: three Line3D, one per ring, outer first, coloured by
+        axis and labelled for a legend (with ``width > 0`` they hold no data:
+        they only make the legend entries, the bands being drawn by
+        ``"bands"``); ``"bands"``: the Poly3DCollection of the bands (one
+        collection, so that matplotlib sorts the three rings' pieces by depth
+        together), or None; ``"band_ring"``: the ring index of each polygon
+        of ``"bands"``; ``"band_polygons"``: their vertices, an array
+        (P, 4, 3), and ``"band_colors"`` their RGBA colours (P, 4), in the
+        order of ``"band_ring"`` (matplotlib reorders its own copy by depth);
+        ``"axles"``: the axle lines (empty if ``axles`` is
+        False); ``"pins"``: the pin lines; ``"body"``: the body frame's
+        artists; ``"geometry"``: the output of :func:`gimbal_rings`.
     """
-    geo = gimbal_rings(angles, seq, radii=radii)
-    ring_lines, axle_lines = [], []
-    names = ("outer", "middle", "inner")
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    geo = gimbal_rings(angles, seq, radii=radii, n_points=73 if width > 0 else 97)
+    colors = [AXIS_COLORS[a] for a in geo["axes"]]
+    labels = [f"{_RING_NAMES[n]} ring (about {'xyz'[geo['axes'][n]]})" for n in range(3)]
+    ring_lines, bands, band_ring = [], None, np.zeros(0, dtype=int)
+    polys, faces = np.zeros((0, 4, 3)), np.zeros((0, 4))
+    if width > 0:
+        polys, faces, owner = [], [], []
+        for n in range(3):
+            p = geo["rings"][n]
+            h = geo["normals"][n] * width * radii[n]
+            for k in range(len(p) - 1):
+                polys.append([p[k] + h, p[k + 1] + h, p[k + 1] - h, p[k] - h])
+                radial = (p[k] + p[k + 1]) / np.linalg.norm(p[k] + p[k + 1])
+                faces.append(_shaded(colors[n], abs(radial @ _LIGHT)))
+                owner.append(n)
+        faces = np.column_stack([np.array(faces), np.full(len(faces), alpha)])
+        bands = Poly3DCollection(polys, facecolors=faces, edgecolors=faces,
+                                 linewidths=0.4)
+        ax.add_collection3d(bands)
+        band_ring = np.array(owner)
+        polys = np.array(polys)
+        for n in range(3):
+            (line,) = ax.plot([], [], [], color=colors[n], linewidth=6, label=labels[n])
+            ring_lines.append(line)
+    else:
+        for n in range(3):
+            p = geo["rings"][n]
+            (line,) = ax.plot(p[:, 0], p[:, 1], p[:, 2], color=colors[n],
+                              linewidth=linewidth, alpha=alpha, label=labels[n])
+            ring_lines.append(line)
+    axle_lines, pin_lines = [], []
     for n in range(3):
-        color = AXIS_COLORS[geo["axes"][n]]
-        p = geo["rings"][n]
-        (line,) = ax.plot(p[:, 0], p[:, 1], p[:, 2], color=color, linewidth=linewidth,
-                          label=f"{names[n]} ring (about {'xyz'[geo['axes'][n]]})")
-        ring_lines.append(line)
-        a = geo["axles"][n] * radii[n] * 1.15
-        (axle,) = ax.plot([-a[0], a[0]], [-a[1], a[1]], [-a[2], a[2]], color=color,
-                          linewidth=1.2, linestyle="--")
-        axle_lines.append(axle)
-    return {"rings": ring_lines, "axles": axle_lines, "geometry": geo}
+        a = geo["axles"][n]
+        if axles:
+            e = a * radii[n]
+            (axle,) = ax.plot([-e[0], e[0]], [-e[1], e[1]], [-e[2], e[2]],
+                              color=colors[n], linewidth=1.3, linestyle=":")
+            axle_lines.append(axle)
+        if pins:
+            outer = radii[n - 1] if n else radii[0] * 1.22
+            for sign in (1.0, -1.0):
+                seg = sign * np.outer([radii[n], outer], a)
+                (pin,) = ax.plot(seg[:, 0], seg[:, 1], seg[:, 2], color="0.25",
+                                 linewidth=3.0, solid_capstyle="round")
+                pin_lines.append(pin)
+    body_artists = []
+    if body:
+        body_artists = draw_frame(ax, geo["frame"], scale=0.7 * radii[2])
+    return {
+        "rings": ring_lines,
+        "bands": bands,
+        "band_ring": band_ring,
+        "band_polygons": polys,
+        "band_colors": faces,
+        "axles": axle_lines,
+        "pins": pin_lines,
+        "body": body_artists,
+        "geometry": geo,
+    }
 
 
 def draw_skeleton(ax, positions, parents, color="tab:blue", label=None, linewidth=3.0,
