@@ -1,0 +1,216 @@
+"""Exercises of notebook 03-complex-numbers."""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numpy as np
+
+from . import Mistake, call, describe_value, exercise, expect_close
+
+NOTEBOOK = "03-complex-numbers"
+
+
+def _close(a, b, atol=1e-9):
+    try:
+        return bool(np.allclose(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex),
+                                atol=atol, rtol=0))
+    except (TypeError, ValueError):
+        return False
+
+
+def _pair(got, context):
+    """A learner's (real, imaginary) pair, or a Mistake saying what it is instead."""
+    if isinstance(got, (complex, np.complexfloating)):
+        raise Mistake(
+            f"{context} should be a pair (real part, imaginary part) of real numbers, "
+            f"got the complex number {got}: the exercise asks you to use the formula"
+        )
+    if not isinstance(got, (tuple, list)) or len(got) != 2:
+        raise Mistake(
+            f"{context} should be a pair (real part, imaginary part), got "
+            f"{describe_value(got)}"
+        )
+    return got
+
+
+# ----------------------------------------------------------------------
+# 03-product
+# ----------------------------------------------------------------------
+def _multiply(x, y, u, v):
+    return (x * u - y * v, x * v + y * u)
+
+
+@exercise(
+    "03-product",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write multiply(x, y, u, v) returning the pair (real part, imaginary part) "
+        "of (x + iy)(u + iv), from the real numbers x, y, u, v (no complex type)."
+    ),
+    solution=_multiply,
+    mistakes=[
+        (lambda x, y, u, v: (x * u + y * v, x * v + y * u), "i**2 = -1"),
+        (lambda x, y, u, v: (x * u - y * v, x * v - y * u), "imaginary part"),
+        (lambda x, y, u, v: complex(x, y) * complex(u, v), "should be a pair"),
+        (lambda x, y, u, v: x * u - y * v, "should be a pair"),
+    ],
+)
+def _check_product(answer):
+    for x, y, u, v in [(1, 2, 3, 4), (2.5, -1, 0.5, 3), (0, 1, 0, 1)]:
+        context = f"multiply({x}, {y}, {u}, {v})"
+        got = _pair(call(answer, x, y, u, v), context)
+        want = _multiply(x, y, u, v)
+        if _close(got[0], x * u + y * v) and not _close(got[0], want[0]):
+            raise Mistake(
+                f"{context}: the real part should be {want[0]:g}, you got {got[0]:g} = "
+                f"xu + yv; the term (iy)(iv) is i**2 yv = -yv because i**2 = -1"
+            )
+        if _close(got[0], want[0]) and not _close(got[1], want[1]):
+            raise Mistake(
+                f"{context}: the real part is right but the imaginary part should be "
+                f"xv + yu = {want[1]:g}, got {describe_value(got[1])}"
+            )
+        expect_close(tuple(got), want, context)
+
+
+# ----------------------------------------------------------------------
+# 03-polar
+# ----------------------------------------------------------------------
+def _polar(z):
+    return (math.hypot(z.real, z.imag), math.atan2(z.imag, z.real))
+
+
+@exercise(
+    "03-polar",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write polar(z) returning (r, theta), the modulus and the argument in "
+        "(-pi, pi] of the complex number z, from z.real and z.imag."
+    ),
+    solution=_polar,
+    mistakes=[
+        (lambda z: (math.hypot(z.real, z.imag), math.atan(z.imag / z.real)), "atan2"),
+        (lambda z: (z.real**2 + z.imag**2, math.atan2(z.imag, z.real)), "square root"),
+        (lambda z: (math.hypot(z.real, z.imag), math.degrees(math.atan2(z.imag, z.real))),
+         "radians"),
+        (lambda z: (math.hypot(z.real, z.imag), math.atan2(z.real, z.imag)), "atan2(y, x)"),
+    ],
+)
+def _check_polar(answer):
+    for z in [3 + 4j, -1 + 1j, -2 - 2j, 0.5 + 0j, 3j]:
+        context = f"polar({str(z).strip('()')})"
+        got = _pair(call(answer, z), context)
+        r, theta = _polar(z)
+        if _close(got[0], r * r) and not _close(r, r * r):
+            raise Mistake(
+                f"{context}: the modulus is sqrt(x**2 + y**2) = {r:.4f}, you got "
+                f"{got[0]:.4f} = x**2 + y**2 (the square root is missing)"
+            )
+        if not _close(got[0], r):
+            raise Mistake(f"{context}: the modulus should be {r:.4f}, got "
+                          f"{describe_value(got[0])}")
+        if _close(got[1], math.degrees(theta)) and not _close(theta, 0):
+            raise Mistake(
+                f"{context}: the argument should be {theta:.4f} rad, you got "
+                f"{got[1]:.4f}, which is in degrees: answer in radians"
+            )
+        if (z.real != 0 and _close(got[1], math.atan(z.imag / z.real))
+                and not _close(got[1], theta)):
+            raise Mistake(
+                f"{context}: the argument should be {theta:.4f}, got {got[1]:.4f} = "
+                f"atan(y/x), which is off by pi in the left half-plane (x < 0): use "
+                f"atan2(y, x), which looks at the signs of x and y"
+            )
+        if _close(got[1], math.atan2(z.real, z.imag)) and not _close(got[1], theta):
+            raise Mistake(
+                f"{context}: the argument should be {theta:.4f}, got {got[1]:.4f}: the "
+                f"arguments of atan2 are swapped, it is atan2(y, x)"
+            )
+        if not _close(got[1], theta):
+            raise Mistake(
+                f"{context}: the argument should be {theta:.4f}, got {describe_value(got[1])}"
+            )
+
+
+# ----------------------------------------------------------------------
+# 03-rotate-about
+# ----------------------------------------------------------------------
+def _rotate_about(z, c, theta):
+    return c + cmath.exp(1j * theta) * (z - c)
+
+
+@exercise(
+    "03-rotate-about",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write rotate_about(z, c, theta) returning the point z turned by the angle "
+        "theta (radians, counter-clockwise) about the centre c, all complex."
+    ),
+    solution=_rotate_about,
+    mistakes=[
+        (lambda z, c, theta: cmath.exp(1j * theta) * (z - c), "add c back"),
+        (lambda z, c, theta: cmath.exp(1j * theta) * z, "about the origin"),
+        (lambda z, c, theta: c + cmath.exp(-1j * theta) * (z - c), "clockwise"),
+        (lambda z, c, theta: c + cmath.exp(1j * theta) * z, "z - c"),
+    ],
+)
+def _check_rotate_about(answer):
+    for z, c, theta in [(2 + 1j, 1 + 1j, math.pi / 2), (3 - 1j, -1 + 2j, 0.7)]:
+        context = f"rotate_about({z}, {c}, {theta:.4f})"
+        got = call(answer, z, c, theta)
+        want = _rotate_about(z, c, theta)
+        e = cmath.exp(1j * theta)
+        traps = [
+            (e * (z - c), "you turned z - c but forgot to add c back"),
+            (e * z, "you turned z about the origin, not about c: turn z - c, then add c"),
+            (c + e.conjugate() * (z - c),
+             "you turned clockwise: a positive angle is counter-clockwise, e^(i theta)"),
+            (c + e * z, "turn the offset z - c, not z itself"),
+        ]
+        for value, text in traps:
+            if _close(got, value) and not _close(got, want):
+                raise Mistake(f"{context}: expected {want:.4f}, got {value:.4f}: {text}")
+        if not _close(got, want):
+            raise Mistake(f"{context}: expected {want:.4f}, got {describe_value(got)}")
+
+
+# ----------------------------------------------------------------------
+# 03-matrix
+# ----------------------------------------------------------------------
+def _as_matrix(z):
+    return np.array([[z.real, -z.imag], [z.imag, z.real]])
+
+
+@exercise(
+    "03-matrix",
+    notebook=NOTEBOOK,
+    prompt=(
+        "Write as_matrix(z) returning the 2x2 real NumPy array that multiplies "
+        "(x, y) as z multiplies x + iy."
+    ),
+    solution=_as_matrix,
+    mistakes=[
+        (lambda z: np.array([[z.real, z.imag], [-z.imag, z.real]]), "conjugate"),
+        (lambda z: np.array([[z.real, z.imag], [z.imag, z.real]]), "as_matrix(1j)"),
+        (lambda z: np.array([z.real, z.imag]), "expected shape (2, 2)"),
+    ],
+)
+def _check_matrix(answer):
+    for z in [1j, 3 + 4j, -0.5 + 2j]:
+        context = f"as_matrix({z})"
+        got = np.asarray(call(answer, z))
+        want = _as_matrix(z)
+        if got.shape == (2, 2) and _close(got, want.T) and not _close(got, want):
+            raise Mistake(
+                f"{context}: expected {describe_value(want)}, got the transpose, which "
+                f"is the matrix of the conjugate {z.conjugate()}: the first column is "
+                f"z times 1, i.e. (x, y)"
+            )
+        if got.shape == (2, 2) and not _close(got, want):
+            raise Mistake(
+                f"{context}: expected {describe_value(want)}, got {describe_value(got)}; "
+                f"its columns should be z*1 = (x, y) and z*i = (-y, x)"
+            )
+        expect_close(got, want, context)
