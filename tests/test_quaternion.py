@@ -391,3 +391,15 @@ def test_batch_entries():
     assert s.at(slice(1, None)).shape == (2,)
     with pytest.raises(IndexError, match="not a batch"):
         Quaternion(1, 0, 0, 0).at(0)
+
+
+def test_log_near_minus_one_keeps_its_axis():
+    # x**2 underflows here; the axis must survive (log = pi i)
+    assert close(Quaternion(-1, 1e-300, 0, 0).log(), Quaternion(0, np.pi, 0, 0))
+
+
+def test_from_array_copies():
+    a = np.array([[1.0, 0, 0, 0]])
+    q = Quaternion.from_array(a)
+    a[0, 0] = 7
+    assert q.w[0] == 1

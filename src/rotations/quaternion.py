@@ -147,7 +147,7 @@ class Quaternion:
             if len(items) != 4:
                 raise ValueError(f"expected 4 components (w, x, y, z), got {len(items)}")
             return cls(*items)
-        arr = np.asarray(a, dtype=float)
+        arr = np.array(a, dtype=float)  # a copy: the quaternion owns its components
         if arr.ndim == 0 or arr.shape[-1] != 4:
             raise ValueError(
                 f"expected an array of shape (..., 4) ordered (w, x, y, z), "
@@ -441,8 +441,10 @@ class Quaternion:
         """
         f = functions(*self.components)
         self._check_nonzero("logarithm")
-        nv2 = self.x**2 + self.y**2 + self.z**2
-        nv = f.sqrt(nv2)
+        if f.symbolic:
+            nv = f.sqrt(self.x**2 + self.y**2 + self.z**2)
+        else:  # hypot: no underflow of x**2 for tiny vector parts
+            nv = np.hypot(np.hypot(self.x, self.y), self.z)
         if f.symbolic:
             if _is_zero(nv):
                 if (self.w < 0) == True:  # noqa: E712 (SymPy booleans)
