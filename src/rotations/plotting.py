@@ -196,8 +196,8 @@ def sphere_path(ax, points, label=None, color=None, method=None, marker_ends=Tru
 def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97, tol=1e-9):
     """The geometry of a three-ring gimbal set to Euler ``angles``.
 
-    Ring ``n`` turns with the first ``n`` rotations of the (intrinsic)
-    sequence.  It is fixed to the axle of its own rotation and carries the
+    Ring ``n`` (0 the outer one) turns with the first ``n + 1`` rotations of
+    the (intrinsic) sequence.  It is fixed to the axle of its own rotation and carries the
     axle of the next one, so it lies in the plane of those two axes.  An
     extrinsic sequence ``"abc"`` is the gimbal of intrinsic ``"CBA"`` with the
     angles reversed.
