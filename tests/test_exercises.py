@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from rotations.exercises import _REGISTRY as REGISTRY
 from rotations.exercises import (
     Mistake,
     call,
@@ -17,7 +18,6 @@ from rotations.exercises import (
     get_exercise,
     list_exercises,
 )
-from rotations.exercises import _REGISTRY as REGISTRY
 
 NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
 NAMES = list_exercises()
