@@ -57,22 +57,29 @@ VISIBLE_TEXT_JS = """
 }
 """
 
-# (h, v, number of fragments) of the first slide showing typeset math.
-FIRST_MATH_SLIDE_JS = """
+# (h, v, number of fragments) of the slide to show as "a math slide": the
+# first after the title with a displayed formula, else with any formula,
+# else the title slide if it has one.
+MATH_SLIDE_JS = """
 () => {
+  const found = {display: null, inline: null};
   const tops = [...document.querySelectorAll('.reveal .slides > section')];
   for (let h = 0; h < tops.length; h++) {
     const inner = tops[h].querySelectorAll(':scope > section');
     const stack = inner.length ? [...inner] : [tops[h]];
     for (let v = 0; v < stack.length; v++) {
-      const maths = [...stack[v].querySelectorAll('.mjx-chtml')]
-        .filter(m => !m.closest('aside.notes'));
-      if (maths.length) {
-        return [h, v, stack[v].querySelectorAll('.fragment').length];
+      const visible = sel => [...stack[v].querySelectorAll(sel)]
+        .filter(m => !m.closest('aside.notes')).length > 0;
+      const here = [h, v, stack[v].querySelectorAll('.fragment').length];
+      if (h === 0 && v === 0) {
+        if (visible('.mjx-chtml')) found.title = here;
+        continue;
       }
+      if (!found.display && visible('.MJXc-display')) found.display = here;
+      if (!found.inline && visible('.mjx-chtml')) found.inline = here;
     }
   }
-  return null;
+  return found.display || found.inline || found.title || null;
 }
 """
 
@@ -130,6 +137,7 @@ class DeckPage:
         args = f"{h}, {v}" + ("" if fragment is None else f", {fragment}")
         self.page.evaluate(f"() => Reveal.slide({args})")
         self.settle()
+        self.page.wait_for_timeout(600)  # the fragments' fade-in
 
     def close(self):
         self.context.close()
@@ -176,7 +184,7 @@ def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, scre
 
         view.show(0, 0)
         page.screenshot(path=str(screenshots / f"{notebook.stem}-title.png"))
-        first_math = page.evaluate(FIRST_MATH_SLIDE_JS)
+        first_math = page.evaluate(MATH_SLIDE_JS)
         if markdown_has_math(nb):
             assert first_math is not None, f"{deck.name}: no slide shows typeset math"
         if first_math is not None:

@@ -138,6 +138,17 @@ def test_a_deck_is_offline_and_has_its_notes(tmp_path):
     assert "lib/reveal.js/plugin/notes/notes.js" in text
 
 
+def test_a_formula_spanning_lines_is_joined_so_no_line_starts_a_list():
+    source = (
+        "The slide groups it as\n$(aa') + (ab')i\n+ (cd' - c'd)i$: and $x$\n\n"
+        "$$a\n+ b$$ and `$HOME\n+ x`\n```\n$a\n+ b$\n```\n"
+    )
+    assert build_slides.join_inline_math_lines(source) == (
+        "The slide groups it as\n$(aa') + (ab')i + (cd' - c'd)i$: and $x$\n\n"
+        "$$a\n+ b$$ and `$HOME\n+ x`\n```\n$a\n+ b$\n```\n"
+    )
+
+
 def test_the_pinned_javascript_has_the_versions_the_template_needs():
     package = json.loads((ROOT / "lecture" / "package.json").read_text(encoding="utf-8"))
     lock = json.loads((ROOT / "lecture" / "package-lock.json").read_text(encoding="utf-8"))
@@ -207,3 +218,28 @@ def test_index_links_every_deck_in_course_order():
     for notebook in NOTEBOOKS:
         title = build_slides.notebook_title(nbformat.read(notebook, as_version=4))
         assert title and title in index.read_text(encoding="utf-8")
+
+
+# -- the README's gallery (make gallery) -------------------------------------
+
+
+def test_gallery_figures_come_from_tagged_cells_and_the_readme_shows_them(tmp_path):
+    import gallery
+
+    written, missing = gallery.write(tmp_path)
+    for path in written:
+        assert path.read_bytes().startswith(b"\x89PNG\r\n\x1a\n"), path.name
+    for tag, (stem, _) in gallery.EXPECTED.items():
+        if (ROOT / "notebooks" / f"{stem}.ipynb").exists():
+            assert tmp_path / f"{tag[len(gallery.PREFIX):]}.png" in written, (
+                f"{stem}.ipynb has no cell tagged {tag} with a PNG output"
+            )
+        else:
+            assert any(tag in note for note in missing)
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    shown = re.findall(r"\((lecture/gallery/[a-z0-9-]+\.png)\)", readme)
+    assert shown, "the README shows no gallery figure"
+    for rel in shown:
+        assert (ROOT / rel).exists(), f"README shows {rel}, which is missing: run `make gallery`"
+    committed = {p.name for p in gallery.OUT.glob("*.png")}
+    assert {p.name for p in written} <= committed, "run `make gallery`"

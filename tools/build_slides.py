@@ -188,6 +188,8 @@ def prepare(nb):
     if title:
         nb.metadata["title"] = title
     for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            cell.source = join_inline_math_lines(cell.source)
         if cell.cell_type != "code":
             continue
         cell.outputs = [o for o in cell.outputs if WIDGET_VIEW not in o.get("data", {})]
@@ -196,6 +198,35 @@ def prepare(nb):
             if "text/html" in data:
                 data["text/html"] = localize(data["text/html"])
     return nb
+
+
+_FENCE = re.compile(r"^(```|~~~).*?^\1[ \t]*$", re.MULTILINE | re.DOTALL)
+_MATH_OR_CODE = re.compile(r"`+[^`]*`+|\$\$.+?\$\$|(?<!\\)\$(?!\$)(?:[^$\\]|\\.)+?\$", re.DOTALL)
+
+
+def join_inline_math_lines(markdown: str) -> str:
+    """Put each inline formula ``$...$`` that spans lines on one line.
+
+    nbconvert's markdown parser reads the lines of a paragraph before the
+    formulas in it, so a formula whose second line starts with ``+`` or
+    ``-`` becomes a list item and stays raw TeX in the deck (JupyterLab sets
+    the formulas aside first and shows it right).  Code and ``$$`` blocks are
+    left alone; a blank line ends a paragraph, so no formula spans one.
+    """
+
+    def fix(match):
+        text = match.group(0)
+        if text.startswith("`") or text.startswith("$$") or "\n\n" in text:
+            return text
+        return re.sub(r"[ \t]*\n[ \t]*", " ", text)
+
+    parts, pos = [], 0
+    for fence in _FENCE.finditer(markdown):
+        parts.append(_MATH_OR_CODE.sub(fix, markdown[pos : fence.start()]))
+        parts.append(fence.group(0))
+        pos = fence.end()
+    parts.append(_MATH_OR_CODE.sub(fix, markdown[pos:]))
+    return "".join(parts)
 
 
 def localize(html_text) -> str:
