@@ -235,3 +235,25 @@ def test_copy_runs_top_to_bottom_and_solutions_put_back_pass(copies, tmp_path):
             assert f"✘ {name}: not answered yet" in out, f"{path.name}: {out!r}"
         else:
             assert f"✔ {name}: correct!" in out, f"{path.name}, solution put back: {out!r}"
+
+
+def test_check_submissions_lists_each_exercise_verdict(tmp_path, capsys):
+    import check_submissions
+
+    path = sc.NOTEBOOKS / "00-start-here.ipynb"
+    original = nbformat.read(path, as_version=4)
+    student = sc.student_copy(original, path.name)
+    first = solution_cells(student)[0]
+    student.cells[first].source = restore(student.cells[first].source,
+                                          original.cells[first].source)
+    submission = tmp_path / "alice-00.ipynb"
+    nbformat.write(student, submission)
+    marks = tmp_path / "marks.csv"
+    assert check_submissions.main([str(submission), "--csv", str(marks)]) == 0
+    out = capsys.readouterr().out
+    assert "alice-00.ipynb  ✔ 00-jk-product: correct!" in out
+    assert "alice-00.ipynb  ✘ 00-conjugate: not answered yet" in out
+    assert "alice-00.ipynb: 1/2 correct" in out
+    assert marks.read_text(encoding="utf-8").splitlines()[:2] == [
+        "file,exercise,correct,verdict", "alice-00.ipynb,00-jk-product,True,correct!"
+    ]
