@@ -198,6 +198,25 @@ def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, scre
         view.close()
 
 
+def test_index_opens_each_deck_in_course_order(chromium_browser, screenshots):
+    index = BUILD / "index.html"
+    if not index.exists():
+        skip_or_fail("lecture/build/index.html is missing: run `make slides`")
+    context = chromium_browser.new_context(viewport=VIEWPORT)
+    page = context.new_page()
+    try:
+        page.goto(index.as_uri())
+        links = page.locator("ol.decks a")
+        names = [links.nth(k).get_attribute("href") for k in range(links.count())]
+        assert names == [build_slides.deck_name(nb) for nb in NOTEBOOKS]
+        page.screenshot(path=str(screenshots / "index.png"))
+        links.last.click()
+        page.wait_for_selector(".reveal.ready", state="attached", timeout=30_000)
+        assert page.url.split("#")[0].endswith(names[-1])
+    finally:
+        context.close()
+
+
 def test_speaker_view_shows_the_notes(chromium_browser, screenshots):
     with_notes = [
         nb for nb in NOTEBOOKS
@@ -277,16 +296,14 @@ def jupyterlab(tmp_path_factory):
                JUPYTERLAB_SETTINGS_DIR=str(settings),
                JUPYTERLAB_WORKSPACES_DIR=str(base / "workspaces"),
                JUPYTER_CONFIG_DIR=str(base / "config"),
-               JUPYTER_RUNTIME_DIR=str(base / "runtime"),
-               MPLBACKEND="")
-    env.pop("MPLBACKEND")
-    log = open(base / "jupyterlab.log", "w")  # noqa: SIM115 - closed below
+               JUPYTER_RUNTIME_DIR=str(base / "runtime"))
+    env.pop("MPLBACKEND", None)  # the kernel's inline figures, whatever the caller set
+    log = open(base / "jupyterlab.log", "w")  # closed at teardown
     process = subprocess.Popen(
         [sys.executable, "-m", "jupyterlab", "--no-browser", "--allow-root",
          "--ip=127.0.0.1", f"--port={port}", "--ServerApp.port_retries=0",
          f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={work}",
-         "--LabApp.expose_app_in_browser=True", "--LabApp.news_url=",
-         "--ServerApp.disable_check_xsrf=False"],
+         "--LabApp.expose_app_in_browser=True"],
         cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT,
     )
     url = f"http://127.0.0.1:{port}"
@@ -405,8 +422,6 @@ def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_br
             ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
         )
         assert widget_errors.count() == 0, widget_errors.first.inner_text()
-        assert not [p for p in problems if "widget" in p.lower()], problems
+        assert not problems, problems
     finally:
         context.close()
-    # The committed notebooks are untouched: the server ran in a copy.
-    assert work != ROOT / "notebooks"
