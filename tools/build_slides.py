@@ -16,7 +16,8 @@ offline, from ``file://`` or any static web server; the build fails if any
 ``http(s)://`` script or style sheet is left in a deck.
 
 Outputs that load a known CDN file get the local copy instead (matplotlib's
-animations and font-awesome 4, see ``OUTPUT_REWRITES``).
+animations and font-awesome 4, see ``OUTPUT_REWRITES``).  An inline formula
+written over several lines is put on one line (see ``join_inline_math_lines``).
 
 Widgets: a widget needs a kernel, and the notebooks put a static figure next
 to every widget, so the slide build drops the widget outputs
