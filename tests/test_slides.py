@@ -149,6 +149,16 @@ def test_a_formula_spanning_lines_is_joined_so_no_line_starts_a_list():
     )
 
 
+def test_links_to_notebooks_lead_to_their_decks():
+    assert build_slides.link_decks(
+        "see [01](01-euler-angles.ipynb) and [05](05-quaternion-rotations.ipynb#half)"
+        " but not [x](https://example.org/01-a.ipynb)"
+    ) == (
+        "see [01](01-euler-angles.slides.html) and [05](05-quaternion-rotations.slides.html)"
+        " but not [x](https://example.org/01-a.ipynb)"
+    )
+
+
 def test_the_pinned_javascript_has_the_versions_the_template_needs():
     package = json.loads((ROOT / "lecture" / "package.json").read_text(encoding="utf-8"))
     lock = json.loads((ROOT / "lecture" / "package-lock.json").read_text(encoding="utf-8"))
@@ -205,6 +215,21 @@ def test_deck_has_speaker_notes_and_no_widget_left(notebook):
         for o in c.outputs if "image/png" in o.get("data", {})
     ]
     assert text.count("data:image/png;base64,") >= len(pngs)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_deck_links_lead_to_decks_not_notebooks(notebook):
+    deck = require_deck(notebook)
+    for href in resources(deck).links:
+        parts = urlsplit(href)
+        if parts.scheme or href.startswith("#") or not parts.path:
+            continue
+        assert not parts.path.endswith(".ipynb"), f"{deck.name} links to {href}"
+        name = Path(unquote(parts.path)).name
+        if name.endswith(build_slides.DECK_SUFFIX):
+            source = ROOT / "notebooks" / (name[: -len(build_slides.DECK_SUFFIX)] + ".ipynb")
+            if source.exists():
+                assert (BUILD / name).exists(), f"{deck.name} links to {href}: no such deck"
 
 
 def test_index_links_every_deck_in_course_order():

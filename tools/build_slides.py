@@ -17,7 +17,8 @@ offline, from ``file://`` or any static web server; the build fails if any
 
 Outputs that load a known CDN file get the local copy instead (matplotlib's
 animations and font-awesome 4, see ``OUTPUT_REWRITES``).  An inline formula
-written over several lines is put on one line (see ``join_inline_math_lines``).
+written over several lines is put on one line (see ``join_inline_math_lines``),
+and a link to another notebook of the course leads to its deck.
 
 Widgets: a widget needs a kernel, and the notebooks put a static figure next
 to every widget, so the slide build drops the widget outputs
@@ -190,7 +191,7 @@ def prepare(nb):
         nb.metadata["title"] = title
     for cell in nb.cells:
         if cell.cell_type == "markdown":
-            cell.source = join_inline_math_lines(cell.source)
+            cell.source = link_decks(join_inline_math_lines(cell.source))
         if cell.cell_type != "code":
             continue
         cell.outputs = [o for o in cell.outputs if WIDGET_VIEW not in o.get("data", {})]
@@ -199,6 +200,14 @@ def prepare(nb):
             if "text/html" in data:
                 data["text/html"] = localize(data["text/html"])
     return nb
+
+
+_NOTEBOOK_LINK = re.compile(r"\]\((\d\d-[a-z0-9-]+)\.ipynb(?:#[^)\s]*)?\)")
+
+
+def link_decks(markdown: str) -> str:
+    """Links to a course notebook, ``[...](NN-name.ipynb)``, lead to its deck."""
+    return _NOTEBOOK_LINK.sub(lambda m: f"]({m.group(1)}{DECK_SUFFIX})", markdown)
 
 
 _FENCE = re.compile(r"^(```|~~~).*?^\1[ \t]*$", re.MULTILINE | re.DOTALL)
