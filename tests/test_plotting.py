@@ -308,3 +308,18 @@ def test_rot_x_frame_is_drawn_turned():
     artists = draw_frame(ax, rot_x(np.pi / 2))
     ends = _shaft_ends(artists[1])  # y goes to z
     assert any(np.allclose(e, [0, 0, 1]) for e in ends)
+
+
+def test_offline_jshtml_fetches_nothing():
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    from rotations.plotting import offline_jshtml
+
+    fig, ax = plt.subplots()
+    (line,) = ax.plot([0, 1], [0, 1])
+    anim = FuncAnimation(fig, lambda k: [line.set_ydata([0, k])], frames=3)
+    html = offline_jshtml(anim)
+    plt.close(fig)
+    assert "http://" not in html and "https://" not in html
+    assert 'class="fa' not in html and "▶" in html and "⏸" in html

@@ -459,3 +459,36 @@ def draw_complex(ax, z, closed=True, label=None, **kwargs):
         z = np.append(z, z[0])
     (line,) = ax.plot(z.real, z.imag, label=label, **kwargs)
     return line
+
+
+#: Text stand-ins for the font-awesome icons of matplotlib's animation player.
+_PLAYER_ICONS = {
+    "fast-backward": "⏮", "step-backward": "◁", "play": "▶", "pause": "⏸",
+    "step-forward": "▷", "fast-forward": "⏭", "minus": "−", "plus": "+",
+}
+
+
+def offline_jshtml(anim, **kwargs):
+    """``anim.to_jshtml(**kwargs)`` without its one network fetch.
+
+    Matplotlib's JavaScript player links font-awesome from a CDN for its
+    button icons; offline the buttons would be blank.  The link is removed
+    and each icon replaced by a Unicode symbol, so the notebook output loads
+    nothing from the network.
+
+    Returns
+    -------
+    str
+        The player's HTML.
+    """
+    import re
+
+    html = anim.to_jshtml(**kwargs)
+    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html, flags=re.S)
+
+    def icon(m):
+        if m.group(1) == "play" and m.group(2):  # play backwards
+            return "◀"
+        return _PLAYER_ICONS.get(m.group(1), "·")
+
+    return re.sub(r'<i class="fa fa-([a-z-]+)( fa-flip-horizontal)?"></i>', icon, html)
