@@ -64,6 +64,7 @@ from ._helpers import (
     expect_same_rotation,
     expect_symbolic_equal,
     require_callable,
+    require_quaternion,
 )
 
 __all__ = [
@@ -78,6 +79,7 @@ __all__ = [
     "expect_same_rotation",
     "expect_symbolic_equal",
     "require_callable",
+    "require_quaternion",
 ]
 
 NOT_ANSWERED = "not answered yet"

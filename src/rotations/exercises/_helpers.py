@@ -36,6 +36,16 @@ def require_callable(answer, what="a function"):
         )
 
 
+def require_quaternion(got, context):
+    """Return ``got`` if it is a Quaternion, else a :class:`Mistake` saying what it is."""
+    if not isinstance(got, Quaternion):
+        raise Mistake(
+            f"{context} should be a Quaternion, got {describe_value(got)} "
+            f"(of type {type(got).__name__})"
+        )
+    return got
+
+
 def call(func, *args, what=None):
     """Call the learner's function, turning its errors into a verdict.
 
@@ -70,11 +80,8 @@ def expect_close(got, expected, context, atol=1e-9):
 
     ``context`` says on which input, e.g. ``"slerp(q, r, 0.5)"``.
     """
-    if isinstance(expected, Quaternion) and not isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
-        )
+    if isinstance(expected, Quaternion):
+        require_quaternion(got, context)
     try:
         g, e = _as_array(got), _as_array(expected)
     except (TypeError, ValueError):
@@ -99,11 +106,7 @@ def expect_close(got, expected, context, atol=1e-9):
 
 def expect_same_rotation(got, expected, context, atol=1e-9):
     """Quaternions equal up to sign (``q`` and ``-q`` are the same rotation)."""
-    if not isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
-        )
+    require_quaternion(got, context)
     g, e = got.as_array(), _as_array(expected)
     if not (np.allclose(g, e, atol=atol, rtol=0) or np.allclose(g, -e, atol=atol, rtol=0)):
         raise Mistake(

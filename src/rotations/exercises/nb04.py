@@ -5,17 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import Quaternion
-from . import Mistake, call, describe_value, exercise, expect_close
+from . import Mistake, call, describe_value, exercise, expect_close, require_quaternion
 
 NOTEBOOK = "04-quaternion-algebra"
-
-
-def _require_quaternion(got, context):
-    if not isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
-        )
 
 
 def _same(got, value):
@@ -46,7 +38,7 @@ Q = Quaternion(2, -1, 1, 3)
 )
 def _check_product(answer):
     context = "p q for p = 1 + 2i + 3j + 4k, q = 2 - i + j + 3k"
-    _require_quaternion(answer, context)
+    require_quaternion(answer, context)
     want = P * Q
     if _same(answer, Q * P) and not _same(answer, want):
         raise Mistake(
@@ -91,7 +83,7 @@ def _check_inverse(answer):
     for q in (Quaternion(1, 2, 3, 4), Quaternion(0.5, -1, 0, 2)):
         context = f"inverse({q})"
         got = call(answer, q)
-        _require_quaternion(got, context)
+        require_quaternion(got, context)
         want = q.inverse()
         if _same(got, q.conjugate()):
             raise Mistake(
@@ -137,7 +129,7 @@ def _check_conjugate_product(answer):
     for p, q in [(P, Q), (Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0))]:
         context = f"conjugate_product({p}, {q})"
         got = call(answer, p, q)
-        _require_quaternion(got, context)
+        require_quaternion(got, context)
         want = (p * q).conjugate()
         if _same(got, p.conjugate() * q.conjugate()) and not _same(got, want):
             raise Mistake(

@@ -5,18 +5,17 @@ from __future__ import annotations
 import numpy as np
 
 from ..quaternion import Quaternion
-from . import Mistake, call, describe_value, exercise, expect_close, expect_same_rotation
+from . import (
+    Mistake,
+    call,
+    describe_value,
+    exercise,
+    expect_close,
+    expect_same_rotation,
+    require_quaternion,
+)
 
 NOTEBOOK = "05-quaternion-rotations"
-
-
-def _as_quaternion(got, context):
-    if not isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
-        )
-    return got
 
 
 def _same_rotation(a, b, atol=1e-9):
@@ -79,7 +78,7 @@ def _axis_angle(answer):
             f"axis_angle_to_quaternion({describe_value(np.array(axis))}, "
             f"{np.rad2deg(angle):.0f} degrees)"
         )
-        got = _as_quaternion(call(answer, axis, angle, what=context), context)
+        got = require_quaternion(call(answer, axis, angle, what=context), context)
         expected = Quaternion.from_axis_angle(axis, angle)
         if _same_rotation(got, expected):
             continue
@@ -120,7 +119,7 @@ _QX = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
     ],
 )
 def _compose(answer):
-    got = _as_quaternion(answer, "the answer")
+    got = require_quaternion(answer, "the answer")
     expected = _QX * _QZ
     if _same_rotation(got, expected):
         return

@@ -9,7 +9,15 @@ import numpy as np
 
 from ..interpolation import angular_distance, nlerp, slerp
 from ..quaternion import Quaternion
-from . import Mistake, call, describe_value, exercise, expect_close, expect_same_rotation
+from . import (
+    Mistake,
+    call,
+    describe_value,
+    exercise,
+    expect_close,
+    expect_same_rotation,
+    require_quaternion,
+)
 
 NOTEBOOK = "06-interpolation-slerp"
 
@@ -20,15 +28,6 @@ def _quiet():
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         yield
-
-
-def _quaternion(got, context):
-    if not isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
-        )
-    return got
 
 
 def _has_nan(q):
@@ -119,7 +118,7 @@ def _call_slerp(answer, q, r, t, context, trap=None):
         if trap is None:
             raise
         raise Mistake(f"{m}; {trap}") from None
-    return _quaternion(got, context)
+    return require_quaternion(got, context)
 
 
 _THETA_ZERO_TRAP = (
@@ -286,7 +285,7 @@ def _power_check(answer):
     for t in (0.0, 1.0, 0.3, 0.8):
         context = f"power_slerp(q, r, {t:g}) with q = {_Q}, r = {_R}"
         with _quiet():
-            got = _quaternion(call(answer, _Q, _R, t, what=context), context)
+            got = require_quaternion(call(answer, _Q, _R, t, what=context), context)
         expected = slerp(_Q, _R, t)
         if _close_up_to_sign(got, expected):
             continue
