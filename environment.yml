@@ -18,7 +18,7 @@ dependencies:
   - pytest>=8.0
   - nbval>=0.11
   - hypothesis>=6.100
-  - scipy>=1.13
+  - scipy>=1.14
   - ruff>=0.6
   - nbconvert>=7.16
   - nbclient>=0.10
