@@ -12,7 +12,6 @@ runs them.
 from __future__ import annotations
 
 import os
-import shutil
 import sys
 from pathlib import Path
 
@@ -31,22 +30,16 @@ TOOLS = ROOT / "tools"  # the build scripts, imported by the tests
 if str(TOOLS) not in sys.path:
     sys.path.insert(0, str(TOOLS))
 
-REQUIRE_VARIABLE = "ROTATIONS_REQUIRE_BROWSER"
-CHROMIUM_VARIABLE = "ROTATIONS_CHROMIUM"
-CHROMIUM_PACKAGE = "chromium"  # Debian's package: apt-get install chromium
+# How chromium is found and started is shared with tools/slide_heights.py
+# (the authors' check that every slide fits).
+from slide_heights import (  # noqa: E402
+    CHROMIUM_ARGS,
+    CHROMIUM_PACKAGE,
+    CHROMIUM_VARIABLE,
+    find_chromium,
+)
 
-# Flags that work headless as root on a machine without a display or GPU,
-# and that keep the browser from calling home.
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--disable-dev-shm-usage",
-]
+REQUIRE_VARIABLE = "ROTATIONS_REQUIRE_BROWSER"
 
 
 def browser_required() -> bool:
@@ -58,18 +51,6 @@ def skip_or_fail(reason: str):
     if browser_required():
         pytest.fail(f"{reason} ({REQUIRE_VARIABLE} is set, so this is a failure)", pytrace=False)
     pytest.skip(reason)
-
-
-def find_chromium() -> str | None:
-    """Path of a chromium executable: $ROTATIONS_CHROMIUM, else chromium on the PATH."""
-    explicit = os.environ.get(CHROMIUM_VARIABLE)
-    if explicit:
-        return explicit if Path(explicit).exists() else None
-    for name in ("chromium", "chromium-browser"):
-        found = shutil.which(name)
-        if found:
-            return found
-    return None
 
 
 @pytest.fixture(scope="session")

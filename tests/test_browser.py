@@ -7,8 +7,14 @@ chromium, a failure then if ROTATIONS_REQUIRE_BROWSER is set).
   with every request outside the folder refused and recorded; reveal.js lays
   out its slides, MathJax has typeset every formula with its own fonts (no
   raw ``$`` or ``\\(`` in the visible text, no MathJax error), the speaker
-  view opens with the notes; screenshots of the title slide and of the first
-  slide with a formula go to ``build/screenshots/``.
+  view opens with the notes; screenshots of the title slide, of the first
+  slide with a formula and of the first exercise go to ``build/screenshots/``.
+* Every slide of every deck fits in reveal's height, all fragments shown
+  (``tools/slide_heights.py`` measures it; run it on a notebook to see which
+  slides to split).
+* A small deck built for the test: ``°`` in a formula is a superscript
+  circle; a long output line stays one line (scrolling sideways) in a
+  smaller monospace font, a long error wraps between words.
 * JupyterLab, started on loopback in a throwaway copy of the notebooks, opens
   ``01-euler-angles.ipynb``, runs it, moves a slider of the Euler-angle widget
   and the figure changes, with no error on the page.
@@ -30,6 +36,7 @@ from pathlib import Path
 import build_slides
 import nbformat
 import pytest
+import slide_heights
 from conftest import skip_or_fail
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -151,9 +158,7 @@ def screenshots():
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
 def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, screenshots):
-    deck = BUILD / build_slides.deck_name(notebook)
-    if not deck.exists() or deck.stat().st_mtime < notebook.stat().st_mtime:
-        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `make slides`")
+    deck = fresh_deck(notebook)
     nb = nbformat.read(notebook, as_version=4)
     view = DeckPage(chromium_browser, deck)
     try:
@@ -192,8 +197,133 @@ def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, scre
             view.show(h, v, fragments - 1 if fragments else None)
             page.screenshot(path=str(screenshots / f"{notebook.stem}-math.png"))
 
+        exercise = page.evaluate(EXERCISE_SLIDE_JS)
+        if exercise is not None:
+            view.show(*exercise)
+            page.screenshot(path=str(screenshots / f"{notebook.stem}-exercise.png"))
+
         assert not view.remote, f"{deck.name} asked the network for {view.remote}"
         assert not view.problems, f"{deck.name}: {view.problems}"
+    finally:
+        view.close()
+
+
+# (h, v, last fragment) of the first slide showing an exercise's stub.
+EXERCISE_SLIDE_JS = """
+() => {
+  for (const pre of document.querySelectorAll('.reveal .slides pre')) {
+    if (!pre.textContent.includes('### BEGIN SOLUTION')) continue;
+    const slide = pre.closest('section');
+    const idx = Reveal.getIndices(slide);
+    return [idx.h, idx.v || 0, slide.querySelectorAll('.fragment').length - 1];
+  }
+  return null;
+}
+"""
+
+
+def fresh_deck(notebook: Path) -> Path:
+    deck = BUILD / build_slides.deck_name(notebook)
+    if not deck.exists() or deck.stat().st_mtime < notebook.stat().st_mtime:
+        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `make slides`")
+    return deck
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_every_slide_fits_in_the_deck_height(notebook, chromium_browser):
+    """No slide is cut at the bottom: content height <= reveal's height (+ a few px)."""
+    deck = fresh_deck(notebook)
+    slides = slide_heights.measure_deck(chromium_browser, deck)
+    assert slides, f"{deck.name}: no slide measured"
+    tall = [s for s in slides if s.too_tall()]
+    assert not tall, (
+        f"{len(tall)} slide(s) of {deck.name} taller than {tall[0].limit} px "
+        f"(split them; `python tools/slide_heights.py notebooks/{notebook.name}`):\n"
+        + "\n".join(s.line() for s in tall)
+    )
+
+
+def _rendering_notebook():
+    """A formula with degrees, a long output line, a long error."""
+    nb = nbformat.v4.new_notebook()
+    title = nbformat.v4.new_markdown_cell(
+        "# Rendering\n\nturns of $20°$, $x^2°$ and $\\text{at 20°}$, and $90^\\circ$")
+    words = "the hand path measured against the arc of the slerp path"
+    table = nbformat.v4.new_code_cell('print("...")')
+    table.outputs = [nbformat.v4.new_output(
+        "stream", name="stdout", text=f"Euler angles: {words}; {words}\n")]
+    error = nbformat.v4.new_code_cell("fail()")
+    error.outputs = [nbformat.v4.new_output(
+        "error", ename="ValueError", evalue=f"{words} and {words}: {words}",
+        traceback=[f"ValueError: {words} and {words}: {words}"])]
+    for cell in (title, table, error):
+        cell.metadata["slideshow"] = {"slide_type": "-"}
+    nb.cells = [title, table, error]
+    return nb
+
+
+@pytest.fixture(scope="module")
+def rendering_deck(tmp_path_factory):
+    try:
+        build_slides.check_node_modules()
+    except build_slides.BuildError as err:
+        skip_or_fail(str(err))
+    out = tmp_path_factory.mktemp("rendering")
+    source = out / "99-rendering.ipynb"
+    nbformat.write(_rendering_notebook(), source)
+    return build_slides.build([source], out)[0]
+
+
+# Each formula of the slide: [its TeX, superscripts drawn, MathJax errors].
+FORMULAS_JS = """
+() => MathJax.Hub.getAllJax(Reveal.getCurrentSlide()).map(jax => {
+  const frame = document.getElementById(jax.inputID + '-Frame');
+  return [jax.originalText, frame.querySelectorAll('.mjx-sup').length,
+          frame.querySelectorAll('.mjx-merror').length];
+})
+"""
+
+# Each output pre: [mime type, lines drawn, font size, overflows sideways, white-space].
+OUTPUTS_JS = """
+() => [...Reveal.getCurrentSlide().querySelectorAll('.jp-OutputArea-output > pre')]
+  .map(pre => {
+    const style = getComputedStyle(pre);
+    const inner = pre.clientHeight - parseFloat(style.paddingTop)
+      - parseFloat(style.paddingBottom);
+    return [pre.parentElement.dataset.mimeType,
+            Math.round(inner / parseFloat(style.lineHeight)),
+            parseFloat(style.fontSize), pre.scrollWidth > pre.clientWidth + 1,
+            style.whiteSpace];
+  })
+"""
+
+
+def test_degrees_in_formulas_and_long_output_lines(rendering_deck, chromium_browser,
+                                                   screenshots):
+    view = DeckPage(chromium_browser, rendering_deck)
+    try:
+        view.show(0, 0)
+        formulas = {tex: (sups, errors) for tex, sups, errors in view.page.evaluate(FORMULAS_JS)}
+        assert formulas == {
+            "20°": (1, 0),  # the degree sign as a superscript circle, like 90^\circ
+            "x^2°": (2, 0),  # valid after another superscript
+            "\\text{at 20°}": (0, 0),  # text stays text
+            "90^\\circ": (1, 0),
+        }, formulas
+        code_font = view.page.evaluate(
+            "() => parseFloat(getComputedStyle(document.querySelector("
+            "'.jp-InputArea pre, .highlight pre')).fontSize)")
+        (out_mime, out_lines, out_font, out_wide, _), (err_mime, err_lines, _, err_wide, _) = (
+            view.page.evaluate(OUTPUTS_JS))
+        assert out_mime == "text/plain" and err_mime == "application/vnd.jupyter.stderr"
+        # The output line is longer than the slide: kept on one line, not cut
+        # mid-word into the next; in a smaller font than the code, still readable.
+        assert (out_lines, out_wide) == (1, True)
+        assert 15 <= out_font < code_font
+        # The error wraps, between words.
+        assert err_lines >= 2 and not err_wide
+        view.page.screenshot(path=str(screenshots / "rendering-rules.png"))
+        assert not view.problems, view.problems
     finally:
         view.close()
 

@@ -17,6 +17,7 @@ from urllib.parse import unquote, urlsplit
 import build_slides
 import nbformat
 import pytest
+import student_copies
 from conftest import skip_or_fail
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -57,6 +58,53 @@ def resources(path: Path) -> _Resources:
     parser = _Resources()
     parser.feed(path.read_text(encoding="utf-8"))
     return parser
+
+
+class _Text(HTMLParser):
+    """The text of a page's slides as a reader sees it (code unhighlighted)."""
+
+    def __init__(self):
+        super().__init__()
+        self.parts: list[str] = []
+        self._skip = 0
+
+    def handle_starttag(self, tag, attrs):
+        if tag in ("script", "style"):
+            self._skip += 1
+
+    def handle_endtag(self, tag):
+        if tag in ("script", "style") and self._skip:
+            self._skip -= 1
+
+    def handle_data(self, data):
+        if not self._skip:
+            self.parts.append(data)
+
+
+def page_text(html_text: str) -> str:
+    parser = _Text()
+    parser.feed(html_text)
+    return "".join(parser.parts)
+
+
+def solution_lines(nb) -> list[str]:
+    """The lines of the notebook's solutions that appear nowhere else in it."""
+    elsewhere = "\n".join(c.source for c in student_copies.student_copy(nb).cells)
+    lines = []
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        source = cell.source.splitlines()
+        for region in student_copies.find_regions(cell.source):
+            for line in source[region.begin + 1 : region.end]:
+                line = line.strip()
+                if len(line) >= 8 and not line.startswith("#") and line not in elsewhere:
+                    lines.append(line)
+    return lines
+
+
+# A check's verdict on a right answer: "✔ 00-jk-product: correct!".
+VERDICT_CORRECT = re.compile(r"✔ \d\d-[a-z0-9-]+: correct")
 
 
 # -- the build tool itself (no build needed) --------------------------------
@@ -138,6 +186,116 @@ def test_a_deck_is_offline_and_has_its_notes(tmp_path):
     assert "lib/reveal.js/plugin/notes/notes.js" in text
 
 
+def _exercise_notebook():
+    """A title, an assignment exercise, a function exercise, a demo check."""
+    nb = nbformat.v4.new_notebook()
+
+    def cell(kind, source, slide="fragment", tags=(), outputs=()):
+        new = nbformat.v4.new_markdown_cell if kind == "md" else nbformat.v4.new_code_cell
+        c = new(source)
+        c.metadata["slideshow"] = {"slide_type": slide}
+        if tags:
+            c.metadata["tags"] = list(tags)
+        if kind != "md":
+            c.outputs = [nbformat.v4.new_output("stream", name="stdout", text=t)
+                         for t in outputs]
+        return c
+
+    nb.cells = [
+        cell("md", "# Exercises", "slide"),
+        cell("code", 'check("99-demo", k * j)', outputs=["✘ 99-demo: the order\n"]),
+        cell("md", "**Exercise 99-product.** Compute jk.", "subslide"),
+        cell("code", "### BEGIN SOLUTION\nanswer = j * k\n### END SOLUTION",
+             tags=["solution"], outputs=["leaked\n"]),
+        cell("code", 'check("99-product", answer)', outputs=["✔ 99-product: correct!\n"]),
+        cell("md", "**Exercise 99-conj.** Write conj(q).", "subslide"),
+        cell("code", "def conj(q):\n    ### BEGIN SOLUTION\n    return q.conjugate()\n"
+             "    ### END SOLUTION", tags=["solution"]),
+        cell("code", 'check("99-conj", conj)', "subslide",
+             outputs=["✔ 99-conj: correct!\n"]),
+        cell("md", "Then compare with a classmate."),
+    ]
+    return nb
+
+
+def test_the_deck_shows_the_exercise_stubs_and_no_check_of_them():
+    nb = build_slides.prepare(_exercise_notebook())
+    cells = nb.cells
+    assert cells[3].source == "### BEGIN SOLUTION\nanswer = ...\n### END SOLUTION"
+    assert cells[3].outputs == []
+    assert "raise NotImplementedError" in cells[6].source
+    assert "conjugate()" not in cells[6].source
+    # The checks of the two exercises are left out ...
+    assert cells[4].metadata.slideshow.slide_type == "skip" and cells[4].outputs == []
+    assert cells[7].metadata.slideshow.slide_type == "skip" and cells[7].outputs == []
+    # ... and the subslide that the second check started now starts at the next cell.
+    assert cells[8].metadata.slideshow.slide_type == "subslide"
+    # A check that is not an exercise's (a wrong answer shown on purpose) stays.
+    assert cells[1].metadata.slideshow.slide_type == "fragment"
+    assert cells[1].outputs[0]["text"].startswith("✘")
+
+
+def test_a_built_deck_holds_no_solution_and_no_verdict(tmp_path):
+    source = tmp_path / "99-exercises.ipynb"
+    nbformat.write(_exercise_notebook(), source)
+    text = page_text(build_slides.build_deck(source, tmp_path).read_text(encoding="utf-8"))
+    assert "answer = ..." in text and "raise NotImplementedError" in text
+    for leak in ("j * k", "conjugate()", "leaked", "correct!", 'check("99-product"'):
+        assert leak not in text, leak
+    assert "✘ 99-demo" in text and "compare with a classmate" in text
+
+
+def test_a_solution_cell_without_markers_stops_the_build():
+    nb = _exercise_notebook()
+    nb.cells[3].source = "answer = j * k"
+    with pytest.raises(build_slides.BuildError, match="tagged 'solution'"):
+        build_slides.prepare(nb, "99-exercises.ipynb")
+
+
+def _figure_cell(source, tags=(), error=False):
+    cell = nbformat.v4.new_code_cell(source)
+    cell.metadata["slideshow"] = {"slide_type": "fragment"}
+    if tags:
+        cell.metadata["tags"] = list(tags)
+    cell.outputs = [nbformat.v4.new_output(
+        "display_data", data={"image/png": "iVBORw0KGgo=", "text/plain": "<Figure>"})]
+    if error:
+        cell.outputs.append(nbformat.v4.new_output("error", ename="E", evalue="x",
+                                                   traceback=[]))
+    return cell
+
+
+PLOT = "fig, ax = plt.subplots()\nax.plot(x, y)\nax.set_title('t')\nax.legend()\nplt.show()"
+
+
+@pytest.mark.parametrize(
+    ("cell", "hidden"),
+    [
+        (_figure_cell(PLOT), True),  # plotting code: the figure only
+        (_figure_cell("# the frame at 30°\nshow_orientation(-25, 30, 20)"), False),  # a call
+        (_figure_cell(PLOT, tags=[build_slides.SHOW_INPUT]), False),
+        (_figure_cell(PLOT, error=True), False),
+        (_figure_cell("show(q)", tags=[build_slides.HIDE_INPUT]), True),
+        (nbformat.v4.new_code_cell("x = 1", metadata={"tags": [build_slides.HIDE_INPUT]}), True),
+        (nbformat.v4.new_code_cell("\n".join(f"x{n} = {n}" for n in range(9))), False),
+    ],
+    ids=["plot-code", "short-call", "show-input-tag", "error", "hide-input-tag",
+         "hide-input-text", "long-code-no-figure"],
+)
+def test_which_cells_show_only_their_outputs_in_the_deck(cell, hidden):
+    assert build_slides.hides_input(cell) is hidden
+
+
+def test_a_figure_cell_shows_its_figure_without_its_code(tmp_path):
+    nb = _tiny_notebook()
+    nb.cells[2] = _figure_cell(PLOT)
+    source = tmp_path / "99-figure.ipynb"
+    nbformat.write(nb, source)
+    text = build_slides.build_deck(source, tmp_path).read_text(encoding="utf-8")
+    assert "data:image/png;base64,iVBORw0KGgo=" in text
+    assert "set_title" not in page_text(text)
+
+
 def test_a_formula_spanning_lines_is_joined_so_no_line_starts_a_list():
     source = (
         "The slide groups it as\n$(aa') + (ab')i\n+ (cd' - c'd)i$: and $x$\n\n"
@@ -209,12 +367,28 @@ def test_deck_has_speaker_notes_and_no_widget_left(notebook):
     assert "lib/reveal.js/plugin/notes/notes.js" in text and "RevealNotes" in text
     assert "widget-view+json" not in text, "a widget output is left in the deck"
     assert "html-manager" not in text, "the widget renderer would be loaded"
-    # The static figures (every PNG outside widget outputs) are all there.
+    # The static figures (every PNG outside widget outputs and skipped cells)
+    # are all there.
     pngs = [
-        o for c in build_slides.prepare(nb).cells if c.cell_type == "code"
+        o for c in build_slides.prepare(nb).cells
+        if c.cell_type == "code" and build_slides.slide_type(c) != "skip"
         for o in c.outputs if "image/png" in o.get("data", {})
     ]
     assert text.count("data:image/png;base64,") >= len(pngs)
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
+def test_no_solution_in_any_deck(notebook):
+    """The decks show the exercises' stubs: the solutions are in the notebooks only."""
+    deck = require_deck(notebook)
+    text = page_text(deck.read_text(encoding="utf-8"))
+    nb = nbformat.read(notebook, as_version=4)
+    leaked = [line for line in solution_lines(nb) if line in text]
+    assert not leaked, f"{deck.name} shows solution lines: {leaked[:5]}"
+    verdicts = VERDICT_CORRECT.findall(text)
+    assert not verdicts, f"{deck.name} shows a check's verdict on the solution: {verdicts}"
+    if any(student_copies.find_regions(c.source) for c in nb.cells if c.cell_type == "code"):
+        assert student_copies.BEGIN in text, f"{deck.name} shows no exercise stub"
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)

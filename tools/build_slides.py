@@ -25,6 +25,25 @@ to every widget, so the slide build drops the widget outputs
 (``application/vnd.jupyter.widget-view+json``) and the notebook's saved widget
 state; the widget cell's code stays on its slide, the static figure beside it
 shows what it draws.
+
+Exercises: the decks show what the learners get, not the answers.  A cell
+with a solution region (``### BEGIN SOLUTION`` ... ``### END SOLUTION``, the
+cells tagged ``solution``) shows the stub of ``tools/student_copies.py``
+(``raise NotImplementedError``, ``name = ...``) and no output; the
+``check(...)`` cell right after it (whose stored output says "correct!") is
+left out of the deck.  The solutions are in the notebooks, not in the decks.
+
+Figures: the deck shows only the outputs of a cell
+
+* tagged ``slide-hide-input``, or
+* that draws a figure (an image output, no error) with more than
+  ``FIGURE_CODE_LINES`` lines of code, unless tagged ``slide-show-input``:
+  plotting code (figure size, labels, legends) pushes the figure below the
+  slide's edge, and the figures carry their titles, labels and legends.
+
+Degrees in formulas: MathJax 2 sets ``°`` in ``$20°$`` as a spaced operator;
+the template maps ``°`` in TeX to ``{}^{\\circ}`` (outside ``\\text{...}``)
+before MathJax parses it, so authors may write either.
 """
 
 from __future__ import annotations
@@ -40,6 +59,9 @@ from pathlib import Path
 
 import nbformat
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import student_copies  # noqa: E402  (the sibling tool: the exercises' stubs)
+
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 LECTURE = ROOT / "lecture"
@@ -50,6 +72,12 @@ OUT = LECTURE / "build"
 DECK_SUFFIX = ".slides.html"
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+# Cell tags read by the slide build (see the module docstring).
+HIDE_INPUT = "slide-hide-input"
+SHOW_INPUT = "slide-show-input"
+# A figure cell with more lines of code than this shows only its outputs.
+FIGURE_CODE_LINES = 3
 
 # The major versions nbconvert's reveal template works with (reveal.js 5 and
 # MathJax 3 break it).
@@ -182,13 +210,19 @@ def copy_assets(out: Path, node_modules: Path = NODE_MODULES) -> None:
             shutil.copy2(src, dst)
 
 
-def prepare(nb):
-    """A copy of the notebook ready for the slides: widget outputs and state dropped."""
+def prepare(nb, name: str = "notebook"):
+    """A copy of the notebook ready for the slides.
+
+    Widget outputs and state dropped; solutions replaced by their stubs and
+    their checks left out; figure cells showing only their outputs (see the
+    module docstring).  ``name`` names the notebook in error messages.
+    """
     nb = copy.deepcopy(nb)
     nb.metadata.pop("widgets", None)
     title = notebook_title(nb)
     if title:
         nb.metadata["title"] = title
+    stub_solutions(nb, name)
     for cell in nb.cells:
         if cell.cell_type == "markdown":
             cell.source = link_decks(join_inline_math_lines(cell.source))
@@ -199,7 +233,84 @@ def prepare(nb):
             data = output.get("data", {})
             if "text/html" in data:
                 data["text/html"] = localize(data["text/html"])
+        if hides_input(cell):
+            cell.metadata["transient"] = {"remove_source": True}
     return nb
+
+
+def slide_type(cell) -> str:
+    return cell.metadata.get("slideshow", {}).get("slide_type", "-")
+
+
+def stub_solutions(nb, name: str = "notebook") -> None:
+    """Solutions become the student copies' stubs; the check after each is left out.
+
+    Changes ``nb`` in place.  A solution cell keeps its slide metadata and
+    loses its outputs.  The ``check(...)`` cell that follows it is skipped
+    when it is a fragment (or continues a slide); when it starts a slide or
+    a subslide, the next cell starts it instead, so the slides keep their
+    structure.
+    """
+    try:
+        student = student_copies.student_copy(nb, name)
+    except student_copies.StubError as err:
+        raise BuildError(f"the solutions cannot be stubbed: {err}") from None
+    solution_at = []
+    for index, (cell, copied) in enumerate(zip(nb.cells, student.cells, strict=True)):
+        if cell.cell_type != "code":
+            continue
+        if copied.source != cell.source or "solution" in cell.metadata.get("tags", []):
+            cell.source = copied.source
+            cell.outputs = []
+            cell.execution_count = None
+            solution_at.append(index)
+    for index in solution_at:
+        after = index + 1
+        if after < len(nb.cells) and is_check(nb.cells[after]):
+            leave_out(nb.cells, after)
+
+
+def is_check(cell) -> bool:
+    """A code cell that checks an exercise: ``check("NN-name", ...)``."""
+    return cell.cell_type == "code" and bool(student_copies.check_names(cell.source))
+
+
+def leave_out(cells, index: int) -> None:
+    """Show nothing of ``cells[index]``, keeping where slides start."""
+    cell = cells[index]
+    kind = slide_type(cell)
+    if kind in ("slide", "subslide"):
+        following = next(
+            (c for c in cells[index + 1:] if slide_type(c) not in ("skip", "notes")), None
+        )
+        if following is not None and slide_type(following) in ("-", "fragment"):
+            following.metadata.setdefault("slideshow", {})["slide_type"] = kind
+    cell.metadata.setdefault("slideshow", {})["slide_type"] = "skip"
+    cell.outputs = []
+
+
+def draws_figure(cell) -> bool:
+    """The cell's outputs include an image, and no error."""
+    outputs = cell.get("outputs", [])
+    return (
+        any(k.startswith("image/") for o in outputs for k in o.get("data", {}))
+        and not any(o.output_type == "error" for o in outputs)
+    )
+
+
+def code_lines(source: str) -> int:
+    return sum(1 for line in source.splitlines()
+               if line.strip() and not line.strip().startswith("#"))
+
+
+def hides_input(cell) -> bool:
+    """Whether the deck shows only this code cell's outputs (see the docstring)."""
+    tags = cell.metadata.get("tags", [])
+    if HIDE_INPUT in tags:
+        return True
+    if SHOW_INPUT in tags or not cell.get("outputs"):
+        return False
+    return draws_figure(cell) and code_lines(cell.source) > FIGURE_CODE_LINES
 
 
 _NOTEBOOK_LINK = re.compile(r"\]\((\d\d-[a-z0-9-]+)\.ipynb(?:#[^)\s]*)?\)")
@@ -263,7 +374,7 @@ def make_exporter():
 def build_deck(notebook: Path, out: Path, exporter=None) -> Path:
     """Write the deck of one notebook into ``out``; return its path."""
     exporter = exporter or make_exporter()
-    nb = prepare(nbformat.read(notebook, as_version=4))
+    nb = prepare(nbformat.read(notebook, as_version=4), notebook.name)
     body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": notebook.stem}})
     remote = remote_resources(body)
     if remote:
