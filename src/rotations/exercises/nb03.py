@@ -187,8 +187,8 @@ def _as_matrix(z):
     "03-matrix",
     notebook=NOTEBOOK,
     prompt=(
-        "Write as_matrix(z) returning the 2x2 real NumPy array that multiplies "
-        "(x, y) as z multiplies x + iy."
+        "Write as_matrix(z) returning the 2x2 real NumPy array M such that "
+        "M @ (u, v) gives the real and imaginary parts of z (u + iv)."
     ),
     solution=_as_matrix,
     mistakes=[

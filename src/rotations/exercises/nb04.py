@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import sympy as sp
 
+from ..algebra import i, j, k
 from ..quaternion import Quaternion
 from . import Mistake, call, describe_value, exercise, expect_close, require_quaternion
 
@@ -26,7 +28,8 @@ Q = Quaternion(2, -1, 1, 3)
     notebook=NOTEBOOK,
     prompt=(
         "By hand, compute p q for p = 1 + 2i + 3j + 4k and q = 2 - i + j + 3k, "
-        "and type the result as a Quaternion of numbers."
+        "and type the result as Quaternion(w, x, y, z) of numbers (not a SymPy "
+        "expression); check it with Quaternion(1, 2, 3, 4) * Quaternion(2, -1, 1, 3)."
     ),
     solution=Quaternion(-11, 8, -3, 16),
     mistakes=[
@@ -34,10 +37,18 @@ Q = Quaternion(2, -1, 1, 3)
         (Quaternion(15, 8, -3, 16), "minus"),
         (Quaternion(-11, 8, -3, 6), "expected -11 + 8i - 3j + 16k"),
         ((-11, 8, -3, 16), "should be a Quaternion"),
+        (-11 + 8 * i - 3 * j + 16 * k, "SymPy expression"),
+        (sp.Symbol("p", real=True) * sp.Symbol("q", real=True), "SymPy expression"),
     ],
 )
 def _check_product(answer):
     context = "p q for p = 1 + 2i + 3j + 4k, q = 2 - i + j + 3k"
+    if isinstance(answer, sp.Basic):
+        raise Mistake(
+            f"{context} should be a Quaternion, got the SymPy expression {answer}: in "
+            f"notebook 04, p, q, i, j, k are SymPy symbols; type the numbers as "
+            f"Quaternion(w, x, y, z), scalar first"
+        )
     require_quaternion(answer, context)
     want = P * Q
     if _same(answer, Q * P) and not _same(answer, want):
@@ -144,8 +155,8 @@ def _check_conjugate_product(answer):
 # ----------------------------------------------------------------------
 # 04-pair-product
 # ----------------------------------------------------------------------
-def _pair_product(a, b, c, d):
-    return (a * c - b * d.conjugate(), a * d + b * c.conjugate())
+def _pair_product(A, B, C, D):  # the names of notebook 04
+    return (A * C - B * D.conjugate(), A * D + B * C.conjugate())
 
 
 def _from_pair(pair):
@@ -157,8 +168,9 @@ def _from_pair(pair):
     "04-pair-product",
     notebook=NOTEBOOK,
     prompt=(
-        "Write pair_product(a, b, c, d) returning the pair of complex numbers of "
-        "(a + b j)(c + d j), for complex a, b, c, d."
+        "Write pair_product(A, B, C, D) returning (first, second) with "
+        "(A + B j)(C + D j) = first + second j, for Python complex A, B, C, D, "
+        "where j is the quaternion unit, not Python's 1j."
     ),
     solution=_pair_product,
     mistakes=[
@@ -185,7 +197,7 @@ def _check_pair_product(answer):
             ((a * c - b * d, a * d + b * c),
              "you forgot the conjugates: j z = conj(z) j for a complex z"),
             ((a * c - b.conjugate() * d, a * d + b.conjugate() * c),
-             "conjugate the factors that moved past j (d and c), not b"),
+             "conjugate the factors that moved past j (D and C), not B"),
             ((a * c + b * d.conjugate(), a * d + b * c.conjugate()),
              "the first part has a minus sign, from j**2 = -1"),
         ]
