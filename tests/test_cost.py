@@ -74,6 +74,12 @@ def test_shared_counts_a_subexpression_once_up_to_sign():
     assert count_ops([x / n, y / n], shared=True) == OpCount(mul=2, add=1, sqrt=1, div=2)
 
 
+def test_shared_counts_a_negated_symbol_as_a_pending_sign():
+    a, b = sp.Dummy("a"), sp.Dummy("b")
+    assert count_ops([1 - a, 1 - a - b], shared=True) == OpCount(add=3)
+    assert count_ops([-a], shared=True) == OpCount(neg=1)
+
+
 def test_doubling_as_addition():
     assert count_ops(2 * x * y, doubling="add") == OpCount(mul=1, add=1)
     assert count_ops(-2 * x, doubling="add") == OpCount(add=1, neg=1)
@@ -121,10 +127,14 @@ def test_opcount_arithmetic_and_text():
         (cost.rotation_two_products, OpCount(mul=32, add=24)),
         (cost.rotation_sandwich, OpCount(mul=24, add=17, neg=1)),
         (cost.rotation_cross_form, OpCount(mul=18, add=12)),
-        (cost.quaternion_to_matrix, OpCount(mul=18, add=12)),
+        (cost.quaternion_to_matrix, OpCount(mul=12, add=12)),       # 2x, 2y, 2z first
         (cost.quaternion_normalization, OpCount(mul=4, add=3, div=4, sqrt=1)),
         (cost.gram_schmidt_program, OpCount(mul=24, add=12, div=2, sqrt=2)),
-        (cost.rotation_vector_unpacking, OpCount(mul=7, add=2, div=3, sqrt=1, trig=2)),
+        (cost.rotation_vector_unpacking, OpCount(mul=7, add=2, div=1, sqrt=1, trig=2)),
+        (cost.quaternion_to_euler_program, OpCount(mul=14, add=7, trig=3)),
+        (cost.quaternion_to_axis_angle_program, OpCount(mul=7, add=2, div=1, sqrt=1, trig=1)),
+        (cost.quaternion_to_rotation_vector_program,
+         OpCount(mul=7, add=2, div=1, sqrt=1, trig=1)),
     ],
 )
 def test_counts(builder, expected):
@@ -168,6 +178,42 @@ def test_programs_compute_products_and_rotations():
     assert np.allclose(prog.evaluate(_values(prog, q + (0.0,) + v)), (0.0, *rotated))
     prog = cost.quaternion_to_matrix()
     assert np.allclose(prog.evaluate(_values(prog, q)), Quaternion(*q).to_matrix().ravel())
+    assert np.allclose(prog.evaluate(_values(prog, q)), cost.py_quat_to_mat(q))
+
+
+def test_quaternion_to_matrix_counts_the_steps_of_py_quat_to_mat():
+    prog = cost.quaternion_to_matrix()
+    assert [s.name for s in prog.steps] == ["two", "prod", "R"]
+    assert [s.cost for s in prog.steps] == [OpCount(mul=3), OpCount(mul=9), OpCount(add=12)]
+
+
+def test_conversion_programs_compute_the_module_conversions():
+    from rotations import quaternion_to_euler
+
+    rng = np.random.default_rng(6)
+    progs = cost.conversion_programs()
+    assert list(progs) == ["Euler -> q", "Euler -> R", "axis-angle -> q", "rot. vector -> q",
+                           "q -> Euler", "q -> axis-angle", "q -> rot. vector"]
+    angles = (0.4, -0.7, 1.1)
+    q_e = Quaternion.from_euler(angles, "ZYX")
+    got = progs["Euler -> q"].evaluate(_values(progs["Euler -> q"], angles))
+    assert np.allclose(got, q_e.as_array())
+    got = progs["Euler -> R"].evaluate(_values(progs["Euler -> R"], angles))
+    assert np.allclose(got, q_e.to_matrix().ravel())
+    n = rng.normal(size=3)
+    n /= np.linalg.norm(n)
+    got = progs["axis-angle -> q"].evaluate(_values(progs["axis-angle -> q"], (*n, 0.9)))
+    assert np.allclose(got, Quaternion.from_axis_angle(n, 0.9).as_array())
+    for _ in range(5):
+        q = Quaternion(*_random_unit(rng))
+        if q.w < 0:
+            q = -q
+        axis, angle = q.to_axis_angle()
+        for name, expected in [("q -> Euler", quaternion_to_euler(q, "ZYX")),
+                               ("q -> axis-angle", np.append(axis, angle)),
+                               ("q -> rot. vector", angle * axis)]:
+            got = progs[name].evaluate(_values(progs[name], q.components))
+            assert np.allclose(got, expected), name
 
 
 def test_programs_normalise_and_unpack():
@@ -221,11 +267,45 @@ def test_plain_python_versions():
     v = tuple(rng.normal(size=3))
     assert np.allclose(cost.py_quat_mul(p, q), (Quaternion(*p) * Quaternion(*q)).as_array())
     P, R = cost.py_quat_to_mat(p), cost.py_quat_to_mat(q)
-    assert np.allclose(R, Quaternion(*q).to_matrix())
-    assert isinstance(R, list) and isinstance(R[0], list)
-    assert np.allclose(cost.py_mat_mul(P, R), np.array(P) @ np.array(R))
+    assert np.allclose(R, Quaternion(*q).to_matrix().ravel())
+    assert isinstance(R, tuple) and len(R) == 9        # flat, row by row
+    M = np.reshape(R, (3, 3))
+    assert np.allclose(cost.py_mat_mul(P, R), (np.reshape(P, (3, 3)) @ M).ravel())
     assert np.allclose(cost.py_quat_rotate(q, v), Quaternion(*q).rotate(v))
-    assert np.allclose(cost.py_mat_apply(R, v), np.array(R) @ v)
+    assert np.allclose(cost.py_mat_apply(R, v), M @ v)
+    noisy = tuple(1.01 * c for c in q)
+    assert np.allclose(cost.py_quat_normalize(noisy), q)
+    bent = tuple(np.add(R, 1e-3 * rng.normal(size=9)))
+    G = cost.py_gram_schmidt(bent)
+    assert np.allclose(G, cost.gram_schmidt(np.reshape(bent, (3, 3))).ravel())
+
+
+def test_the_same_code_on_component_rows_computes_batches():
+    rng = np.random.default_rng(7)
+    Q = batch.normalize(rng.normal(size=(40, 4)))
+    P = batch.normalize(rng.normal(size=(40, 4)))
+    V = rng.normal(size=(40, 3))
+    RQ, RP = batch.to_matrix(Q), batch.to_matrix(P)
+    rows = cost.component_rows
+    assert rows(Q).shape == (4, 40) and rows(Q).flags.c_contiguous
+    assert rows(RQ).shape == (9, 40) and np.array_equal(rows(RQ)[:, 3], RQ[3].ravel())
+
+    def back(result):
+        return np.stack(result, axis=-1)
+
+    assert np.allclose(back(cost.py_quat_mul(rows(P), rows(Q))), batch.multiply(P, Q))
+    assert np.allclose(back(cost.py_mat_mul(rows(RP), rows(RQ))).reshape(40, 3, 3), RP @ RQ)
+    assert np.allclose(back(cost.py_quat_rotate(rows(Q), rows(V))), batch.rotate(Q, V))
+    assert np.allclose(back(cost.py_mat_apply(rows(RQ), rows(V))), batch.rotate(Q, V))
+    assert np.allclose(back(cost.py_quat_to_mat(rows(Q))).reshape(40, 3, 3), RQ)
+    assert np.allclose(back(cost.py_quat_normalize(rows(2 * Q))), Q)
+    assert np.allclose(back(cost.py_gram_schmidt(rows(1.01 * RQ))).reshape(40, 3, 3), RQ)
+    # one rotation (numbers) on many vectors (rows)
+    q1, R1 = tuple(Q[0].tolist()), cost.py_quat_to_mat(tuple(Q[0].tolist()))
+    assert np.allclose(back(cost.py_quat_rotate(q1, rows(V))), V @ RQ[0].T)
+    assert np.allclose(back(cost.py_mat_apply(R1, rows(V))), V @ RQ[0].T)
+    with pytest.raises(ValueError, match="batch"):
+        rows(np.zeros(4))
 
 
 def test_gram_schmidt_gives_rotations_and_keeps_dtype():

@@ -14,18 +14,27 @@ Three tools for notebook 08 (slides "Coût mémoire" and "Performance"):
   :func:`matrix_vector`, :func:`rotation_two_products`,
   :func:`rotation_sandwich`, :func:`rotation_cross_form`,
   :func:`quaternion_to_matrix`, :func:`quaternion_normalization`,
-  :func:`gram_schmidt_program` and :func:`rotation_vector_unpacking` build
-  the programs of the notebook, from :class:`rotations.Quaternion` with
-  SymPy components and SymPy matrices.
+  :func:`gram_schmidt_program`, :func:`rotation_vector_unpacking` and
+  :func:`conversion_programs` build the programs of notebooks 08 and 09,
+  from :class:`rotations.Quaternion` with SymPy components and SymPy
+  matrices.  Each formula is written in its best form (a product used
+  twice computed once, ``2 x`` computed once when it serves several
+  terms), on both sides of a comparison.
 * :func:`median_times` times several functions in interleaved rounds and
   keeps the median of each, so that a busy machine slows them all alike;
   ratios of those medians compare like with like.
 
-It also holds the plain-Python versions used in the timings (tuples for
-quaternions, nested lists for matrices), a Gram--Schmidt
-re-orthonormalisation that works on NumPy batches and on SymPy symbols,
-and :func:`composition_drift`, the experiment of composing many small
-rotations in float32 or float64.
+It also holds the written-out versions used in the timings, ``py_*``:
+plain Python on tuples (a quaternion is ``(w, x, y, z)``, a matrix the
+flat tuple of its nine entries row by row), the same code on both sides.
+Given NumPy *component rows* instead of numbers (:func:`component_rows`: a
+``(4, N)`` array for ``N`` quaternions, ``(9, N)`` for matrices, ``(3, N)``
+for vectors) the very same functions compute whole batches, one NumPy
+operation per arithmetic operation of the formula: that is how notebook 08
+compares quaternions and matrices like against like in NumPy.  Also here:
+a Gram--Schmidt re-orthonormalisation that works on NumPy batches and on
+SymPy symbols, and :func:`composition_drift`, the experiment of composing
+many small rotations in float32 or float64.
 """
 
 from __future__ import annotations
@@ -54,6 +63,10 @@ __all__ = [
     "quaternion_normalization",
     "gram_schmidt_program",
     "rotation_vector_unpacking",
+    "quaternion_to_euler_program",
+    "quaternion_to_axis_angle_program",
+    "quaternion_to_rotation_vector_program",
+    "conversion_programs",
     "cross",
     "rotate_cross_form",
     "gram_schmidt",
@@ -62,6 +75,9 @@ __all__ = [
     "py_quat_rotate",
     "py_mat_apply",
     "py_quat_to_mat",
+    "py_quat_normalize",
+    "py_gram_schmidt",
+    "component_rows",
     "median_times",
     "DriftResult",
     "composition_drift",
@@ -151,6 +167,8 @@ class _Counter:
         key, flip = e, False
         if e.is_Mul and e.as_coeff_Mul()[0] < 0:
             key, flip = -e, True
+            if key.is_Atom:  # -x: nothing to share, the sign is pending
+                return self.visit(key) ^ flip
         if key not in self.memo:
             self.memo[key] = self._visit(key)
         return self.memo[key] ^ flip
@@ -515,13 +533,25 @@ def rotation_cross_form(doubling="mul"):
 
 
 def quaternion_to_matrix(doubling="mul"):
-    """The matrix of a unit quaternion, from :meth:`Quaternion.to_matrix`.
+    """The matrix of a unit quaternion, in its best form: 12 mul + 12 add.
 
-    Counted with shared subexpressions (``2 x y`` serves two entries).
+    The entries of :meth:`Quaternion.to_matrix` (``1 - 2(y^2 + z^2)``,
+    ``2(x y - w z)``...) computed as :func:`py_quat_to_mat` does: first
+    ``2x, 2y, 2z``, then the nine products such as ``xy2 = x (2y)``, each
+    serving one or two entries, then the entries by additions only.  (SymPy
+    would distribute the 2 of ``2 (x y - w z)`` into each term, hence the
+    steps.)
     """
-    q = _symbols("w x y z")
+    w, x, y, z = q = _symbols("w x y z")
     prog = Program("quaternion to matrix", q, doubling)
-    prog.let("R", Quaternion(*q).to_matrix())
+    x2, y2, z2 = prog.let("two", [2 * x, 2 * y, 2 * z])
+    xx, yy, zz, xy, xz, yz, wx, wy, wz = prog.let("prod", [
+        x * x2, y * y2, z * z2, x * y2, x * z2, y * z2, w * x2, w * y2, w * z2])
+    prog.let("R", [
+        1 - (yy + zz), xy - wz, xz + wy,
+        xy + wz, 1 - (xx + zz), yz - wx,
+        xz - wy, yz + wx, 1 - (xx + yy),
+    ])
     return prog
 
 
@@ -593,27 +623,141 @@ def gram_schmidt_program(doubling="mul"):
 
 
 def rotation_vector_unpacking(doubling="mul"):
-    """From a rotation vector ``r = angle * axis`` to the axis, the angle and ``q``.
+    """From a rotation vector ``r = angle * axis`` to the quaternion, in its best form.
 
-    The footnote of the slide "Coût mémoire": three numbers suffice, but the
-    axis and the angle must be recovered (a square root and a division)
-    before use, and a quaternion needs a sine and a cosine on top.
+    The footnote of the slide "Coût mémoire": three numbers suffice, but
+    before use the angle ``theta = |r|`` must be recovered (a square root),
+    and the quaternion ``(cos(theta/2), (sin(theta/2) / theta) r)`` needs a
+    sine, a cosine and one division on top; the axis ``r / theta`` itself
+    is never needed (three divisions saved).  At ``r = 0`` the factor
+    ``sin(theta/2) / theta`` has the limit 1/2 (a program would switch to
+    its series there): the map from ``r`` to ``q`` is smooth, the division
+    is an artefact of the formula.
     """
     import sympy
 
     r = _symbols("r0:3")
-    prog = Program("rotation vector to axis, angle and quaternion", r, doubling)
+    prog = Program("rotation vector to quaternion", r, doubling)
     theta = prog.let("angle", sympy.sqrt(sum(c * c for c in r)))
-    n = prog.let("axis", [c / theta for c in r])
-    prog.let("q", Quaternion.from_axis_angle(n, theta, normalize=False))
+    half = prog.let("half", theta / 2)
+    c, s = prog.let("cos, sin", [sympy.cos(half), sympy.sin(half)])
+    k = prog.let("k", s / theta)
+    prog.let("q", [c, *(k * ri for ri in r)])
     return prog
 
 
+def quaternion_to_euler_program(doubling="mul"):
+    """From a unit quaternion to its ZYX angles (yaw, pitch, roll), textbook formulas.
+
+    ``yaw = atan2(2(w z + x y), 1 - 2(y^2 + z^2))``,
+    ``pitch = asin(2(w y - x z))``,
+    ``roll = atan2(2(w x + y z), 1 - 2(x^2 + y^2))``, away from the lock
+    (:func:`rotations.quaternion_to_euler` computes the same angles by the
+    general method of Bernardes and Viollet, and handles the lock).
+    """
+    import sympy
+
+    w, x, y, z = q = _symbols("w x y z")
+    prog = Program("quaternion to ZYX angles", q, doubling)
+    s = prog.let("sums", [w * z + x * y, w * y - x * z, w * x + y * z,
+                          y * y + z * z, x * x + y * y])
+    d = prog.let("twice", [2 * e for e in s])
+    prog.let("angles", [sympy.atan2(d[0], 1 - d[3]), sympy.asin(d[1]),
+                        sympy.atan2(d[2], 1 - d[4])])
+    return prog
+
+
+def _half_angle_steps(prog, q):
+    import sympy
+
+    w, *u = q
+    s = prog.let("|u|", sympy.sqrt(sum(c * c for c in u)))
+    angle = prog.let("angle", 2 * sympy.atan2(s, w))
+    return u, s, angle
+
+
+def quaternion_to_axis_angle_program(doubling="mul"):
+    """From a unit quaternion ``w + u`` to its axis ``u / |u|`` and angle ``2 atan2(|u|, w)``."""
+    q = _symbols("w x y z")
+    prog = Program("quaternion to axis and angle", q, doubling)
+    u, s, angle = _half_angle_steps(prog, q)
+    k = prog.let("k", 1 / s)
+    prog.let("axis, angle", [*(k * c for c in u), angle])
+    return prog
+
+
+def quaternion_to_rotation_vector_program(doubling="mul"):
+    """From a unit quaternion ``w + u`` to ``r = angle * u / |u|``, angle ``2 atan2(|u|, w)``."""
+    q = _symbols("w x y z")
+    prog = Program("quaternion to rotation vector", q, doubling)
+    u, s, angle = _half_angle_steps(prog, q)
+    k = prog.let("k", angle / s)
+    prog.let("r", [k * c for c in u])
+    return prog
+
+
+def _single_step(title, inputs, value, doubling):
+    prog = Program(title, inputs, doubling)
+    prog.let("out", value)
+    return prog
+
+
+def conversion_programs(doubling="mul"):
+    """The conversions to and from a quaternion (or a matrix) that notebook 09 counts.
+
+    Returns
+    -------
+    dict ``name -> Program``, with the names ``"Euler -> q"``,
+    ``"Euler -> R"``, ``"axis-angle -> q"``, ``"rot. vector -> q"``,
+    ``"q -> Euler"``, ``"q -> axis-angle"``, ``"q -> rot. vector"`` (Euler
+    angles are ZYX).  The conversions from Euler angles and from axis-angle
+    are the module's own (:func:`rotations.euler_to_quaternion`,
+    :func:`rotations.euler_to_matrix`, :meth:`Quaternion.from_axis_angle`),
+    counted in one step with shared subexpressions.
+    """
+    from .euler import euler_to_matrix, euler_to_quaternion
+
+    angles = _symbols("psi theta phi")
+    *axis, alpha = _symbols("n0:3 alpha")
+    return {
+        "Euler -> q": _single_step("ZYX angles to quaternion", angles,
+                                   euler_to_quaternion(angles, "ZYX"), doubling),
+        "Euler -> R": _single_step("ZYX angles to matrix", angles,
+                                   euler_to_matrix(angles, "ZYX"), doubling),
+        "axis-angle -> q": _single_step(
+            "axis and angle to quaternion", (*axis, alpha),
+            Quaternion.from_axis_angle(axis, alpha, normalize=False), doubling),
+        "rot. vector -> q": rotation_vector_unpacking(doubling),
+        "q -> Euler": quaternion_to_euler_program(doubling),
+        "q -> axis-angle": quaternion_to_axis_angle_program(doubling),
+        "q -> rot. vector": quaternion_to_rotation_vector_program(doubling),
+    }
+
+
 # ----------------------------------------------------------------------
-# Plain-Python versions (for the timings; tuples and nested lists)
+# Written-out versions (for the timings): numbers, or NumPy component rows
 # ----------------------------------------------------------------------
+def component_rows(a):
+    """A batch as its component rows: ``(N, ...)`` -> a contiguous ``(k, N)`` array.
+
+    Row ``i`` holds component ``i`` of every element (``k`` = 4 for ``(N, 4)``
+    quaternions, 9 for ``(N, 3, 3)`` matrices, entries row by row, 3 for
+    ``(N, 3)`` vectors), so that ``w, x, y, z = component_rows(Q)`` unpacks
+    long contiguous arrays, and the ``py_*`` functions of this module, given
+    such rows instead of numbers, compute the whole batch with one NumPy
+    operation per operation of their formula.
+    """
+    a = np.asarray(a, dtype=float)
+    if a.ndim < 2:
+        raise ValueError(f"component_rows expects a batch (N, ...), got shape {a.shape}")
+    return np.ascontiguousarray(a.reshape(len(a), -1).T)
+
+
 def py_quat_mul(p, q):
-    """Hamilton product of two tuples ``(w, x, y, z)``: 16 mul, 12 add."""
+    """Hamilton product of two quaternions ``(w, x, y, z)``: 16 mul, 12 add.
+
+    ``p``, ``q``: tuples of numbers, or component rows (:func:`component_rows`).
+    """
     a1, b1, c1, d1 = p
     a2, b2, c2, d2 = q
     return (
@@ -625,24 +769,32 @@ def py_quat_mul(p, q):
 
 
 def py_mat_mul(A, B):
-    """Product of two 3x3 nested lists, written out: 27 mul, 18 add."""
-    (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = A
-    (b00, b01, b02), (b10, b11, b12), (b20, b21, b22) = B
-    return [
-        [a00 * b00 + a01 * b10 + a02 * b20,
-         a00 * b01 + a01 * b11 + a02 * b21,
-         a00 * b02 + a01 * b12 + a02 * b22],
-        [a10 * b00 + a11 * b10 + a12 * b20,
-         a10 * b01 + a11 * b11 + a12 * b21,
-         a10 * b02 + a11 * b12 + a12 * b22],
-        [a20 * b00 + a21 * b10 + a22 * b20,
-         a20 * b01 + a21 * b11 + a22 * b21,
-         a20 * b02 + a21 * b12 + a22 * b22],
-    ]
+    """Product of two 3x3 matrices, written out: 27 mul, 18 add.
+
+    ``A``, ``B``: the flat tuples of their nine entries row by row
+    ``(a00, a01, a02, a10, ..., a22)``, or component rows; the result is
+    laid out the same way.
+    """
+    a00, a01, a02, a10, a11, a12, a20, a21, a22 = A
+    b00, b01, b02, b10, b11, b12, b20, b21, b22 = B
+    return (
+        a00 * b00 + a01 * b10 + a02 * b20,
+        a00 * b01 + a01 * b11 + a02 * b21,
+        a00 * b02 + a01 * b12 + a02 * b22,
+        a10 * b00 + a11 * b10 + a12 * b20,
+        a10 * b01 + a11 * b11 + a12 * b21,
+        a10 * b02 + a11 * b12 + a12 * b22,
+        a20 * b00 + a21 * b10 + a22 * b20,
+        a20 * b01 + a21 * b11 + a22 * b21,
+        a20 * b02 + a21 * b12 + a22 * b22,
+    )
 
 
 def py_quat_rotate(q, v):
-    """``q v q*`` for a unit tuple quaternion, ``v + w t + u x t``: 18 mul, 12 add."""
+    """``q v q*`` for a unit quaternion, ``v + w t + u x t``: 18 mul, 12 add.
+
+    ``q = (w, x, y, z)``, ``v = (v0, v1, v2)``: numbers or component rows.
+    """
     w, x, y, z = q
     v0, v1, v2 = v
     t0 = 2 * (y * v2 - z * v1)
@@ -656,8 +808,8 @@ def py_quat_rotate(q, v):
 
 
 def py_mat_apply(R, v):
-    """``R v`` for a 3x3 nested list: 9 mul, 6 add."""
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+    """``R v``: 9 mul, 6 add; ``R`` flat (nine entries row by row), numbers or rows."""
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = R
     v0, v1, v2 = v
     return (
         r00 * v0 + r01 * v1 + r02 * v2,
@@ -667,17 +819,41 @@ def py_mat_apply(R, v):
 
 
 def py_quat_to_mat(q):
-    """The rotation matrix of a unit tuple quaternion, as nested lists."""
+    """The rotation matrix of a unit quaternion, flat (row by row): 12 mul, 12 add.
+
+    The program :func:`quaternion_to_matrix` counts exactly these steps.
+    """
     w, x, y, z = q
     x2, y2, z2 = 2 * x, 2 * y, 2 * z
     xx, yy, zz = x * x2, y * y2, z * z2
     xy, xz, yz = x * y2, x * z2, y * z2
     wx, wy, wz = w * x2, w * y2, w * z2
-    return [
-        [1 - (yy + zz), xy - wz, xz + wy],
-        [xy + wz, 1 - (xx + zz), yz - wx],
-        [xz - wy, yz + wx, 1 - (xx + yy)],
-    ]
+    return (
+        1 - (yy + zz), xy - wz, xz + wy,
+        xy + wz, 1 - (xx + zz), yz - wx,
+        xz - wy, yz + wx, 1 - (xx + yy),
+    )
+
+
+def py_quat_normalize(q):
+    """``q / |q|`` as :meth:`Quaternion.normalized` writes it: 4 mul, 3 add, 1 sqrt, 4 div.
+
+    The steps counted by :func:`quaternion_normalization`; numbers or rows.
+    """
+    w, x, y, z = q
+    n = (w * w + x * x + y * y + z * z) ** 0.5
+    return (w / n, x / n, y / n, z / n)
+
+
+def py_gram_schmidt(R):
+    """Gram--Schmidt on a flat matrix (row by row), numbers or rows; flat result.
+
+    The steps of :func:`gram_schmidt_program` (24 mul, 12 add, 2 sqrt, 2 div),
+    the code of :func:`gram_schmidt`.
+    """
+    r00, r01, _, r10, r11, _, r20, r21, _ = R
+    c0, c1, c2 = _gram_schmidt_columns((r00, r10, r20), (r01, r11, r21), _no_step)
+    return (c0[0], c1[0], c2[0], c0[1], c1[1], c2[1], c0[2], c1[2], c2[2])
 
 
 # ----------------------------------------------------------------------
