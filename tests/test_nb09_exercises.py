@@ -63,3 +63,19 @@ def test_the_verdicts_name_the_traps(capsys):
     assert check("09-compose-then-interpolate", long_way) is False
     out = capsys.readouterr().out
     assert "280.0° instead of 80.0°" in out
+
+
+def test_the_verdicts_quote_the_counts_of_notebook_08():
+    from rotations import cost
+
+    why = nb09._WHY
+    convert = cost.quaternion_to_matrix().cost.total
+    rotate_q = cost.rotation_cross_form().cost.total
+    rotate_R = cost.matrix_vector().cost.total
+    assert (f"q v q* costs {rotate_q} operations per vector and R v {rotate_R}"
+            in why[("mesh", "quaternion")])
+    assert f"matrix once ({convert} operations)" in why[("mesh", "quaternion")]
+    compose = (cost.matrix_composition().cost.total, cost.quaternion_composition().cost.total)
+    repair = (cost.gram_schmidt_program().cost.total, cost.quaternion_normalization().cost.total)
+    assert f"{compose[0]} operations against {compose[1]}" in why[("gyro", "matrix")]
+    assert f"{repair[0]} against {repair[1]}" in why[("gyro", "matrix")]

@@ -22,6 +22,11 @@ set by the rotations of its ancestors only.  ``W_p L_j`` reads "first
 course's convention, "first ``q1`` then ``q2``" is ``q2 q1``).  Rotations
 never change a bone's length, whatever the pose.
 
+In a chain, joint ``k`` the parent of joint ``k + 1``, this reads
+``W_k = W_{k-1} L_k`` and ``x_{k+1} = x_k + W_k o_{k+1}``: the offset
+``o_{k+1}`` is the bone from joint ``k`` to joint ``k + 1``, written in
+joint ``k``'s frame (the ``offsets[k]`` of exercise 07-chain-fk).
+
 The demo figure
 ---------------
 :func:`demo_skeleton` builds the figure of the lab (pelvis, spine, head, two

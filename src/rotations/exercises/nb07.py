@@ -72,9 +72,12 @@ def _chain_cases():
     "07-chain-fk",
     notebook=NOTEBOOK,
     prompt=(
-        "Write chain_positions(local, offsets): joint 0 at the origin, "
-        "W_k = W_{k-1} * local[k] (W_{-1} = 1), x_{k+1} = x_k + W_k.rotate(offsets[k]); "
-        "return the (n + 1, 3) array of positions."
+        "Write chain_positions(local, offsets) for a chain of joints 0, 1, ..., n "
+        "(n = len(local) = len(offsets)), joint k the parent of joint k + 1: joint 0 "
+        "at the origin, W_k = W_{k-1} * local[k] (W_{-1} = 1), "
+        "x_{k+1} = x_k + W_k.rotate(offsets[k]), where offsets[k] is the bone from "
+        "joint k to joint k + 1 in joint k's frame; return the (n + 1, 3) array of "
+        "positions."
     ),
     solution=_chain_positions,
     mistakes=[
@@ -239,8 +242,9 @@ def _speed_cases():
     "07-max-angular-speed",
     notebook=NOTEBOOK,
     prompt=(
-        "Write max_angular_speed(q, t): the largest 3-D angle between successive "
-        "samples q[n], q[n+1] (a batch Quaternion) divided by t[n+1] - t[n], "
+        "Write max_angular_speed(q, t): max over n of angle(q[n], q[n+1]) / "
+        "(t[n+1] - t[n]), the 3-D angle between successive samples of a batch "
+        "Quaternion divided by each one's own time step (the times may be uneven), "
         "in radians per unit t."
     ),
     solution=_max_angular_speed,

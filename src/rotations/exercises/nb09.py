@@ -75,7 +75,7 @@ _CHOICE = {
 _WHY = {
     ("mesh", "quaternion"): (
         "q v q* costs 30 operations per vector and R v 15: convert the quaternion "
-        "to a matrix once (30 operations), then apply the matrix (notebook 08)"
+        "to a matrix once (24 operations), then apply the matrix (notebook 08)"
     ),
     ("mesh", "euler angles"): (
         "three angles must be turned into a matrix anyway (6 sines and cosines); "
