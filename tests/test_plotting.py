@@ -322,4 +322,4 @@ def test_offline_jshtml_fetches_nothing():
     html = offline_jshtml(anim)
     plt.close(fig)
     assert "http://" not in html and "https://" not in html
-    assert 'class="fa' not in html and "▶" in html and "⏸" in html
+    assert 'class="fa' not in html and "▶" in html and "❚❚" in html

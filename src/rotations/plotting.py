@@ -463,8 +463,10 @@ def draw_complex(ax, z, closed=True, label=None, **kwargs):
 
 #: Text stand-ins for the font-awesome icons of matplotlib's animation player.
 _PLAYER_ICONS = {
-    "fast-backward": "⏮", "step-backward": "◁", "play": "▶", "pause": "⏸",
-    "step-forward": "▷", "fast-forward": "⏭", "minus": "−", "plus": "+",
+    # symbols found in common fonts (DejaVu): the media-control block
+    # (U+23ED...) often is not, and shows as empty boxes
+    "fast-backward": "⇤", "step-backward": "◁", "play": "▶", "pause": "❚❚",
+    "step-forward": "▷", "fast-forward": "⇥", "minus": "−", "plus": "+",
 }
 
 
