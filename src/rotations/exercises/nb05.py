@@ -162,8 +162,9 @@ _ROTATE_CASES = (
     "05-rotate",
     notebook=NOTEBOOK,
     prompt=(
-        "Write rotate(q, v) returning the vector part of q (0 + v) q* as an array "
-        "of 3 numbers, with Quaternion.pure, products and conjugate only."
+        "Write rotate_by_hand(q, v) returning the vector part of q (0 + v) q* as an "
+        "array of 3 numbers, with Quaternion.pure (Quaternion.pure(v) is 0 + v), "
+        "products and conjugate only."
     ),
     solution=_rotate_solution,
     mistakes=[
@@ -174,7 +175,7 @@ _ROTATE_CASES = (
 )
 def _rotate(answer):
     for q, v in _ROTATE_CASES:
-        context = f"rotate({q}, {describe_value(np.array(v))})"
+        context = f"rotate_by_hand({q}, {describe_value(np.array(v))})"
         got = call(answer, q, np.array(v), what=context)
         if isinstance(got, Quaternion):
             raise Mistake(
