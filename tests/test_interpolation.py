@@ -187,3 +187,33 @@ def test_angular_distance_is_the_3d_angle():
     assert np.isclose(angular_distance(q, r), 0.6)
     assert np.isclose(angular_distance(q, -r), 0.6)
     assert angular_distance(q, q) == 0.0
+
+
+def _angular_velocity(s, times):
+    """World-frame angular velocity by differences of consecutive samples."""
+    a = s.as_array()
+    step = Quaternion.from_array(a[1:]) * Quaternion.from_array(a[:-1]).conjugate()
+    return 2 * step.log().vector / np.diff(times)[:, None]
+
+
+def test_squad_end_velocity_is_the_end_segments_slerp_velocity():
+    """_squad_controls' docstring: s_0 = q_0 is not a zero end tangent."""
+    keys = keys_example()
+    h = 1e-6
+    for ends in (np.array([0.0, h]), np.array([4.0 - h, 4.0])):
+        w_squad = _angular_velocity(squad(keys, ends), ends)[0]
+        w_slerp = _angular_velocity(piecewise_slerp(keys, ends), ends)[0]
+        assert np.linalg.norm(w_squad) > 0.1
+        assert np.allclose(w_squad, w_slerp, atol=1e-4)
+
+
+def test_squad_is_c1_not_c2():
+    """squad's docstring: the velocity is continuous, the acceleration jumps."""
+    keys = keys_example()
+    for h in (1e-3, 1e-4):
+        for knot in (1.0, 2.0, 3.0):
+            t = knot + h * np.arange(-2.0, 3.0)
+            w = _angular_velocity(squad(keys, t), t)
+            accel = np.diff(w, axis=0) / h
+            assert np.linalg.norm(w[2] - w[1]) < 50 * h
+            assert np.linalg.norm(accel[2] - accel[0]) > 0.05

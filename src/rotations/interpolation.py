@@ -120,8 +120,13 @@ def slerp(q, r, t, shortest=True):
     -----
     ``theta`` is computed as ``2 atan2(||q - r||, ||q + r||)``, accurate for
     small angles where ``arccos`` loses half the digits, and the weights as
-    ratios of ``sinc`` functions, which are exact as ``theta -> 0``: for
-    ``q = r`` the result is ``q`` for every ``t``, with no 0/0.
+    ratios of ``sinc`` functions, accurate down to ``theta = 0``: for
+    ``q = r`` the result is ``q`` for every ``t``, with no 0/0.  (The
+    interpolated quaternion itself hardly suffers from ``arccos``: for a
+    small ``theta`` the weights are close to ``1 - t`` and ``t`` whatever
+    ``theta`` is, so ``arccos`` clamped to 1 with a lerp fallback near 0 is
+    accurate too; the atan2 form matters most where the angle is the
+    answer, as in :func:`angular_distance`.)
 
     Raises
     ------
@@ -309,7 +314,9 @@ def _squad_controls(k):
 
     ``s_n = q_n exp(-(log(q_n^-1 q_{n+1}) + log(q_n^-1 q_{n-1})) / 4)``.
 
-    At the two ends the key itself is used (zero end tangent).
+    At the two ends the key itself is used (``s_0 = q_0``, and likewise for the
+    last key).  That is not a zero end tangent: the velocity at the first
+    (last) key is that of the first (last) slerp segment.
     """
     s = k.copy()
     for n in range(1, len(k) - 1):
@@ -326,7 +333,10 @@ def squad(keys, t, times=None):
 
     ``squad(h) = slerp(slerp(q_n, q_{n+1}, h), slerp(s_n, s_{n+1}, h), 2h(1 - h))``
     with the control points of :func:`_squad_controls`.  Unlike
-    :func:`piecewise_slerp` the angular velocity is continuous at the keys.
+    :func:`piecewise_slerp` the angular velocity is continuous at the keys:
+    the curve is C¹, not C² (the velocity has kinks there, the angular
+    acceleration jumps).  At the first and last keys the velocity is that of
+    the first and last slerp segments.
 
     Parameters and returns as :func:`piecewise_slerp`.
     """
