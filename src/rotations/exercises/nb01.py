@@ -158,6 +158,7 @@ _ANOTHER = (0.5, np.pi / 2, 0.0)
         ((0.9, np.pi / 2, 0.0), "yaw - roll"),
         ((0.7, np.pi / 2, 0.0), "not the same rotation"),
         ((np.rad2deg(0.5), 90.0, 0.0), "degrees"),
+        ((0.5, 1.5708, 0.0), "use np.pi / 2"),
         (_GIVEN, "the triple given"),
         ("0.5, pi/2, 0", "three numbers"),
     ],
@@ -182,8 +183,15 @@ def _check_another_triple(answer):
     if abs(got[2]) > 1e-9:
         raise Mistake(f"the roll should be 0, got {got[2]:.6g}")
     target = euler_to_matrix(_GIVEN, "ZYX")
-    if np.allclose(euler_to_matrix(got, "ZYX"), target, atol=1e-9):
+    matrix = euler_to_matrix(got, "ZYX")
+    if np.allclose(matrix, target, atol=1e-9):
         return
+    if 0 < abs(got[1] - np.pi / 2) < 1e-3 and np.allclose(matrix, target, atol=1e-3):
+        raise Mistake(
+            f"{describe_value(got)} is nearly right, but its pitch {got[1]:.6g} is a "
+            "rounded pi/2, which is not quite at the lock (the matrices differ by "
+            f"{np.abs(matrix - target).max():.1e}): use np.pi / 2, not a rounded value"
+        )
     if np.isclose(got[1], np.pi / 2) and np.isclose(
         np.cos(got[0] - (_GIVEN[0] + _GIVEN[2])), 1.0
     ):
