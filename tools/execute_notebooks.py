@@ -16,11 +16,15 @@ each notebook took.
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import nbformat
+from jupyter_client.manager import KernelManager
 from nbclient import NotebookClient
 from nbclient.exceptions import CellExecutionError
 
@@ -44,8 +48,16 @@ def execute(path: Path, timeout: int = 600) -> float:
     """Execute one notebook in place; return the seconds it took."""
     nb = nbformat.read(path, as_version=4)
     tidy(nb)
+    # IPC sockets, not TCP ports: kernels started side by side (several
+    # authors, or make -j) cannot then race for the same free port.
+    # The socket files go in a private temporary folder (an absolute path:
+    # the kernel runs in notebooks/, this script wherever it was started).
+    sockets = tempfile.mkdtemp(prefix="rotations-kernel-")
+    km = KernelManager(kernel_name="python3", transport="ipc",
+                       ip=os.path.join(sockets, "ipc"))
     client = NotebookClient(
         nb,
+        km=km,
         timeout=timeout,
         kernel_name="python3",
         resources={"metadata": {"path": str(NOTEBOOKS)}},
@@ -53,7 +65,12 @@ def execute(path: Path, timeout: int = 600) -> float:
         store_widget_state=True,
     )
     start = time.perf_counter()
-    client.execute()
+    try:
+        client.execute()
+    finally:
+        if km.has_kernel:  # a kernel manager passed in is ours to shut down
+            km.shutdown_kernel()
+        shutil.rmtree(sockets, ignore_errors=True)
     elapsed = time.perf_counter() - start
     nbformat.write(nb, path)
     return elapsed
