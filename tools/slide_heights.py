@@ -144,7 +144,7 @@ MEASURE_JS = """
   let title = heading ? clean(heading) : '';
   if (!title) {
     const text = (slide.innerText || '').split('\\n').map(s => s.trim()).filter(s => s);
-    title = text.length ? text[0] : '(empty slide)';
+    title = text.length ? text[0] : slide.querySelector('img') ? '(a figure)' : '(empty)';
   }
   // Code and text outputs whose longest line is wider than their box (it
   // scrolls sideways in the deck): that line's start.
