@@ -399,6 +399,16 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+def _not_course_files(folder, names):
+    """Checkpoints, and anything but files and folders (a kernel's sockets)."""
+    return [
+        name for name in names
+        if name == ".ipynb_checkpoints"
+        or not (os.path.isfile(os.path.join(folder, name))
+                or os.path.isdir(os.path.join(folder, name)))
+    ]
+
+
 @pytest.fixture(scope="module")
 def jupyterlab(tmp_path_factory):
     """A JupyterLab server on loopback, in a throwaway copy of the notebooks."""
@@ -407,8 +417,7 @@ def jupyterlab(tmp_path_factory):
                     "waits for it")
     base = tmp_path_factory.mktemp("lab")
     work = base / "notebooks"
-    shutil.copytree(ROOT / "notebooks", work,
-                    ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    shutil.copytree(ROOT / "notebooks", work, ignore=_not_course_files)
     settings = base / "settings"
     # Render every cell (no virtual scrolling), start the kernel without asking,
     # fetch no news.
