@@ -6,7 +6,7 @@ Usage (from the repository root)::
     python tools/slide_heights.py notebooks/03-complex-numbers.ipynb
     python tools/slide_heights.py lecture/build/03-*.slides.html   # decks already built
     python tools/slide_heights.py --all notebooks/03-*.ipynb       # every slide's height
-    python tools/slide_heights.py --shots /tmp/shots notebooks/03-*.ipynb
+    python tools/slide_heights.py --shots build/tall-slides notebooks/03-*.ipynb
 
 A notebook is first turned into its deck by ``tools/build_slides.py``, in a
 temporary folder (``lecture/build`` is left alone); a ``.slides.html`` path is
