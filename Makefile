@@ -58,7 +58,7 @@ $(NODE_STAMP): lecture/package.json lecture/package-lock.json
 	cd lecture && npm ci --no-audit --no-fund --ignore-scripts
 	touch $(NODE_STAMP)
 
-$(DECKS): $(STAMP) $(NODE_STAMP) $(COURSE_NOTEBOOKS) tools/build_slides.py \
+$(DECKS): $(STAMP) $(NODE_STAMP) $(COURSE_NOTEBOOKS) tools/build_slides.py tools/student_copies.py \
           $(wildcard lecture/templates/*/*)
 	$(BIN)/python tools/build_slides.py
 
