@@ -62,17 +62,3 @@ def is_symbolic(*values) -> bool:
 def functions(*values):
     """The namespace of math functions suited to ``values``."""
     return _symbolic_namespace() if is_symbolic(*values) else _NUMERIC
-
-
-def sympify_if_needed(*values):
-    """Return ``values`` converted with ``sympy.sympify`` if any is symbolic."""
-    if is_symbolic(*values):
-        import sympy
-
-        return tuple(sympy.sympify(v) for v in values)
-    return values
-
-
-def is_array_like(value) -> bool:
-    """True for NumPy arrays and (nested) lists/tuples of numbers."""
-    return isinstance(value, (np.ndarray, list, tuple))

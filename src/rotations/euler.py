@@ -95,7 +95,7 @@ def _split_angles(angles):
         items = list(angles)
         if len(items) != 3:
             raise ValueError(f"an Euler sequence needs 3 angles, got {len(items)}")
-        return tuple(items), True
+        return tuple(items)
     arr = np.asarray(angles, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(
@@ -103,8 +103,8 @@ def _split_angles(angles):
             f"got shape {arr.shape}"
         )
     if arr.ndim == 1:
-        return tuple(float(a) for a in arr), False
-    return (arr[..., 0], arr[..., 1], arr[..., 2]), False
+        return tuple(float(a) for a in arr)
+    return arr[..., 0], arr[..., 1], arr[..., 2]
 
 
 def euler_to_matrix(angles, seq):
@@ -131,7 +131,7 @@ def euler_to_matrix(angles, seq):
     from .matrices import rot_axis
 
     axes, intrinsic = parse_sequence(seq)
-    parts, _ = _split_angles(angles)
+    parts = _split_angles(angles)
     mats = [rot_axis(ax, ang) for ax, ang in zip(axes, parts, strict=True)]
     if not intrinsic:
         mats = mats[::-1]
@@ -155,7 +155,7 @@ def euler_to_quaternion(angles, seq):
     from .quaternion import Quaternion
 
     axes, intrinsic = parse_sequence(seq)
-    parts, _ = _split_angles(angles)
+    parts = _split_angles(angles)
     quats = [
         Quaternion.from_axis_angle(_UNIT_AXES[ax], ang, normalize=False)
         for ax, ang in zip(axes, parts, strict=True)

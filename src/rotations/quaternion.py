@@ -27,6 +27,7 @@ import numbers
 import numpy as np
 
 from ._backend import functions, is_symbolic
+from .euler import LOCK_TOLERANCE
 
 __all__ = ["Quaternion"]
 
@@ -607,12 +608,10 @@ class Quaternion:
 
         return euler_to_quaternion(angles, seq)
 
-    def to_euler(self, seq, lock_tol=None):
+    def to_euler(self, seq, lock_tol=LOCK_TOLERANCE):
         """Euler angles of this rotation; see :func:`rotations.euler.quaternion_to_euler`."""
         from .euler import quaternion_to_euler
 
-        if lock_tol is None:
-            return quaternion_to_euler(self, seq)
         return quaternion_to_euler(self, seq, lock_tol=lock_tol)
 
     # ------------------------------------------------------------------
