@@ -41,9 +41,19 @@ def _retina_figures():
     set_matplotlib_formats(FIGURE_FORMAT)
 
 
-def setup(sympy_printing=True):
-    """Configure warnings, NumPy printing and IPython errors for the course."""
+def setup(sympy_printing=True, lang=None):
+    """Configure warnings, NumPy printing and IPython errors for the course.
+
+    ``lang`` (``"en"`` or ``"fr"``) is the language of the package's verdicts
+    and figures in this kernel (see :mod:`rotations_course.i18n`); the French
+    notebooks call ``setup(lang="fr")``.  By default it is left as it is.
+    """
     from rotations.euler import GimbalLockWarning
+
+    if lang is not None:
+        from .i18n import set_language
+
+        set_language(lang)
 
     warnings.formatwarning = _short_warning
     warnings.simplefilter("always", GimbalLockWarning)

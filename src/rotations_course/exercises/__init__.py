@@ -56,6 +56,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..i18n import _
 from ._helpers import (
     Mistake,
     call,
@@ -83,8 +84,6 @@ __all__ = [
     "require_callable",
     "require_quaternion",
 ]
-
-NOT_ANSWERED = "not answered yet"
 
 
 @dataclass
@@ -153,13 +152,14 @@ def get_exercise(name):
         return _REGISTRY[name]
     except KeyError:
         raise KeyError(
-            f"no exercise called {name!r}; the exercises are: " + ", ".join(list_exercises())
+            _("no exercise called {name}; the exercises are: {names}").format(
+                name=repr(name), names=", ".join(list_exercises()))
         ) from None
 
 
 def _verdict(name, ok, text):
     mark = "✔" if ok else "✘"
-    print(f"{mark} {name}: {text}")
+    print(_("{mark} {name}: {text}").format(mark=mark, name=name, text=text))
     return ok
 
 
@@ -184,17 +184,19 @@ def check(name, answer):
     except KeyError as err:
         return _verdict(name, False, err.args[0])
     if answer is Ellipsis:
-        return _verdict(name, False, f"{NOT_ANSWERED}: replace the ... with your answer")
+        return _verdict(name, False, _("not answered yet: replace the ... with your answer"))
     try:
         ex.test(answer)
     except NotImplementedError:
         return _verdict(
-            name, False, f"{NOT_ANSWERED}: replace `raise NotImplementedError` with your code"
+            name, False, _("not answered yet: replace `raise NotImplementedError` with your code")
         )
     except Mistake as m:
         return _verdict(name, False, str(m))
     except Exception as err:  # the learner's code, or an unexpected kind of answer
         return _verdict(
-            name, False, f"checking your answer raised {type(err).__name__}: {err}"
+            name, False,
+            _("checking your answer raised {error}: {message}").format(
+                error=type(err).__name__, message=err),
         )
-    return _verdict(name, True, "correct!")
+    return _verdict(name, True, _("correct!"))
