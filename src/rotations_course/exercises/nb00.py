@@ -4,23 +4,24 @@ from __future__ import annotations
 
 from rotations.quaternion import Quaternion
 
+from ..i18n import N_, _
 from . import Mistake, call, exercise, expect_close
 
 NOTEBOOK = "00-start-here"
 
 # Printed by hint("00-..."): a nudge, never the answer.
 HINTS = {
-    "00-jk-product": "multiply with `*`, j on the left; the cycle i -> j -> k -> i "
-                     "says which unit to expect (and the order of a product matters).",
-    "00-conjugate": "build a new Quaternion(w, x, y, z), scalar first, from q.w, q.x, "
-                    "q.y, q.z: which of the four components change sign?",
+    "00-jk-product": N_("multiply with `*`, j on the left; the cycle i -> j -> k -> i "
+                        "says which unit to expect (and the order of a product matters)."),
+    "00-conjugate": N_("build a new Quaternion(w, x, y, z), scalar first, from q.w, q.x, "
+                       "q.y, q.z: which of the four components change sign?"),
 }
 
 
 @exercise(
     "00-jk-product",
     notebook=NOTEBOOK,
-    prompt="Compute the product j k with the Quaternion class.",
+    prompt=N_("Compute the product j k with the Quaternion class."),
     solution=Quaternion(0, 1, 0, 0),
     mistakes=[
         (Quaternion(0, -1, 0, 0), "k j"),
@@ -31,12 +32,12 @@ HINTS = {
 def _jk(answer):
     if not isinstance(answer, Quaternion):
         raise Mistake(
-            f"the answer should be a Quaternion, got {answer!r} "
-            f"(of type {type(answer).__name__})"
+            _("the answer should be a Quaternion, got {answer} (of type {type})").format(
+                answer=repr(answer), type=type(answer).__name__)
         )
     if answer.allclose(Quaternion(0, -1, 0, 0)):
-        raise Mistake("you found -i, which is k j: the order of a product matters")
-    expect_close(answer, Quaternion(0, 1, 0, 0), "j * k (expected i)")
+        raise Mistake(_("you found -i, which is k j: the order of a product matters"))
+    expect_close(answer, Quaternion(0, 1, 0, 0), _("j * k (expected i)"))
 
 
 def _conjugate(q):
@@ -46,7 +47,7 @@ def _conjugate(q):
 @exercise(
     "00-conjugate",
     notebook=NOTEBOOK,
-    prompt="Write conjugate(q) returning w - x i - y j - z k, from q.w, q.x, q.y, q.z.",
+    prompt=N_("Write conjugate(q) returning w - x i - y j - z k, from q.w, q.x, q.y, q.z."),
     solution=_conjugate,
     mistakes=[
         (lambda q: -q, "conjugate(1 + 2i + 3j + 4k)"),

@@ -7,6 +7,7 @@ import numpy as np
 from rotations.euler import euler_to_matrix
 from rotations.matrices import rot_x, rot_y, rot_z
 
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close
 
 NOTEBOOK = "01-euler-angles"
@@ -25,7 +26,7 @@ _XYZ_INPUTS = ((0.3, -0.5, 1.1), (1.2, 0.4, -0.7))
 @exercise(
     "01-euler-xyz",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write euler_xyz(a, b, c): the matrix of the intrinsic sequence 'XYZ' "
         "(a about x, then b about the new y, then c about the newest z), "
         "built from rot_x, rot_y and rot_z."
@@ -46,22 +47,24 @@ def _check_euler_xyz(answer):
             got = np.asarray(got, dtype=float)
         except (TypeError, ValueError):
             raise Mistake(
-                f"{where} should be a 3x3 matrix, got {describe_value(got)}"
+                _("{where} should be a 3x3 matrix, got {got}").format(
+                    where=where, got=describe_value(got))
             ) from None
         if got.shape != (3, 3):
-            raise Mistake(f"{where} should be a 3x3 matrix, got shape {got.shape}")
+            raise Mistake(_("{where} should be a 3x3 matrix, got shape {shape}").format(
+                where=where, shape=got.shape))
         if np.allclose(got, rot_z(c) @ rot_y(b) @ rot_x(a)):
-            raise Mistake(
-                f"{where}: you multiplied in the reversed order, rot_z(c) @ rot_y(b) "
+            raise Mistake(_(
+                "{where}: you multiplied in the reversed order, rot_z(c) @ rot_y(b) "
                 "@ rot_x(a), which is the extrinsic sequence 'xyz' (turns about the "
                 "fixed axes); turns about the moving axes multiply in the order they "
                 "are made"
-            )
+            ).format(where=where))
         if np.allclose(got, rot_x(a) * rot_y(b) * rot_z(c)):
-            raise Mistake(
-                f"{where}: `*` multiplies NumPy arrays entry by entry; the matrix "
+            raise Mistake(_(
+                "{where}: `*` multiplies NumPy arrays entry by entry; the matrix "
                 "product is `@`"
-            )
+            ).format(where=where))
         expect_close(got, euler_to_matrix([a, b, c], "XYZ"), where)
 
 
@@ -82,7 +85,8 @@ def _lock_answer(value, where):
         arr = np.sort(np.asarray(list(value), dtype=float).ravel())
     except (TypeError, ValueError):
         raise Mistake(
-            f"{where} should be a tuple of angles, got {describe_value(value)}"
+            _("{where} should be a tuple of angles, got {got}").format(
+                where=where, got=describe_value(value))
         ) from None
     return arr
 
@@ -90,7 +94,7 @@ def _lock_answer(value, where):
 @exercise(
     "01-lock-angles",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write lock_angles(seq) returning the values (radians, in a tuple) of "
         "the middle angle at which the Euler sequence seq locks, within its "
         "range: [-pi/2, pi/2] for Tait-Bryan sequences, [0, pi] for proper "
@@ -115,27 +119,27 @@ def _check_lock_angles(answer):
         expected = np.sort(np.asarray(_lock_angles(seq)))
         proper = seq[0].lower() == seq[2].lower()
         if got.size != expected.size:
-            raise Mistake(
-                f"{where}: expected 2 values of the middle angle, got {got.size} "
-                f"({describe_value(got)}); a sequence locks at both ends of its range"
-            )
+            raise Mistake(_(
+                "{where}: expected 2 values of the middle angle, got {size} "
+                "({got}); a sequence locks at both ends of its range"
+            ).format(where=where, size=got.size, got=describe_value(got)))
         if np.allclose(got, np.rad2deg(expected)):
-            raise Mistake(
-                f"{where}: {describe_value(got)} looks like degrees; the course's "
+            raise Mistake(_(
+                "{where}: {got} looks like degrees; the course's "
                 "code works in radians (np.deg2rad converts)"
-            )
+            ).format(where=where, got=describe_value(got)))
         if proper and np.allclose(got, [-np.pi / 2, np.pi / 2]):
-            raise Mistake(
-                f"{where}: {seq!r} is a proper Euler sequence (first axis = last): "
+            raise Mistake(_(
+                "{where}: {seq} is a proper Euler sequence (first axis = last): "
                 "it locks when the middle angle is 0 or pi, where the first and the "
                 "last axles coincide; +-pi/2 is the lock of Tait-Bryan sequences"
-            )
+            ).format(where=where, seq=repr(seq)))
         if not proper and np.allclose(got, [0.0, np.pi]):
-            raise Mistake(
-                f"{where}: {seq!r} has three different axes (a Tait-Bryan "
+            raise Mistake(_(
+                "{where}: {seq} has three different axes (a Tait-Bryan "
                 "sequence): it locks at -pi/2 and pi/2; 0 and pi are the locks of "
                 "proper Euler sequences (first axis = last)"
-            )
+            ).format(where=where, seq=repr(seq)))
         expect_close(got, expected, where)
 
 
@@ -149,7 +153,7 @@ _ANOTHER = (0.5, np.pi / 2, 0.0)
 @exercise(
     "01-another-triple",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "The 'ZYX' angles (0.7, pi/2, 0.2) (radians) are at the lock. Give "
         "another triple (yaw, pitch, roll) with roll = 0 that gives the same "
         "rotation matrix."
@@ -171,36 +175,37 @@ def _check_another_triple(answer):
         got = None
     if got is None or got.shape != (3,):
         raise Mistake(
-            "the answer should be three numbers (yaw, pitch, roll) in radians, got "
-            f"{describe_value(answer)}"
+            _("the answer should be three numbers (yaw, pitch, roll) in radians, got "
+              "{got}").format(got=describe_value(answer))
         )
     if np.allclose(got, _GIVEN):
-        raise Mistake("that is the triple given: find another one, with roll = 0")
+        raise Mistake(_("that is the triple given: find another one, with roll = 0"))
     if np.isclose(abs(got[1]), 90.0):
-        raise Mistake(
-            f"{describe_value(got)} looks like degrees; the angles are in radians "
+        raise Mistake(_(
+            "{got} looks like degrees; the angles are in radians "
             "(pitch pi/2, not 90)"
-        )
+        ).format(got=describe_value(got)))
     if abs(got[2]) > 1e-9:
-        raise Mistake(f"the roll should be 0, got {got[2]:.6g}")
+        raise Mistake(_("the roll should be 0, got {roll:.6g}").format(roll=got[2]))
     target = euler_to_matrix(_GIVEN, "ZYX")
     matrix = euler_to_matrix(got, "ZYX")
     if np.allclose(matrix, target, atol=1e-9):
         return
     if 0 < abs(got[1] - np.pi / 2) < 1e-3 and np.allclose(matrix, target, atol=1e-3):
-        raise Mistake(
-            f"{describe_value(got)} is nearly right, but its pitch {got[1]:.6g} is a "
+        raise Mistake(_(
+            "{got} is nearly right, but its pitch {pitch:.6g} is a "
             "rounded pi/2, which is not quite at the lock (the matrices differ by "
-            f"{np.abs(matrix - target).max():.1e}): use np.pi / 2, not a rounded value"
-        )
+            "{difference:.1e}): use np.pi / 2, not a rounded value"
+        ).format(got=describe_value(got), pitch=got[1],
+                 difference=np.abs(matrix - target).max()))
     if np.isclose(got[1], np.pi / 2) and np.isclose(
         np.cos(got[0] - (_GIVEN[0] + _GIVEN[2])), 1.0
     ):
-        raise Mistake(
-            f"{describe_value(got)} keeps yaw + roll = 0.9, the rule at pitch -90 "
+        raise Mistake(_(
+            "{got} keeps yaw + roll = 0.9, the rule at pitch -90 "
             "degrees; at pitch +90 degrees only yaw - roll is determined"
-        )
-    raise Mistake(
-        f"{describe_value(got)} is not the same rotation as (0.7, pi/2, 0.2): with "
+        ).format(got=describe_value(got)))
+    raise Mistake(_(
+        "{got} is not the same rotation as (0.7, pi/2, 0.2): with "
         "roll 0 the yaw alone must do what yaw and roll did together"
-    )
+    ).format(got=describe_value(got)))
