@@ -6,6 +6,7 @@ import numpy as np
 
 from rotations import rodrigues, rot_x, rot_y, rot_z
 
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close
 
 NOTEBOOK = "02-rotation-matrices"
@@ -15,9 +16,11 @@ def _matrix(value, where):
     try:
         M = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise Mistake(f"{where} should be a 3x3 matrix, got {describe_value(value)}") from None
+        raise Mistake(_("{where} should be a 3x3 matrix, got {got}").format(
+            where=where, got=describe_value(value))) from None
     if M.shape != (3, 3):
-        raise Mistake(f"{where} should be a 3x3 matrix, got shape {M.shape}")
+        raise Mistake(_("{where} should be a 3x3 matrix, got shape {shape}").format(
+            where=where, shape=M.shape))
     return M
 
 
@@ -37,7 +40,7 @@ _MOVED_CASES = (
 @exercise(
     "02-moved-axis",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write moved_axis(R, angle): the matrix of a turn by angle about the "
         "axis R e_x (where R takes the x axis), built from R, rot_x and matrix "
         "products only (no rodrigues)."
@@ -59,36 +62,37 @@ def _check_moved_axis(answer):
         if np.allclose(got, expected, atol=1e-9):
             continue
         if np.allclose(got, R @ rot_x(angle) * R.T):
-            raise Mistake(
-                f"{where}: `*` multiplies NumPy arrays entry by entry; the matrix "
+            raise Mistake(_(
+                "{where}: `*` multiplies NumPy arrays entry by entry; the matrix "
                 "product is `@`"
-            )
+            ).format(where=where))
         if np.allclose(got, rot_x(angle)):
-            raise Mistake(
-                f"{where}: that is the turn about the fixed x axis; the axis asked "
+            raise Mistake(_(
+                "{where}: that is the turn about the fixed x axis; the axis asked "
                 "for is R e_x, where R has taken x"
-            )
+            ).format(where=where))
         if np.allclose(got, rot_x(angle) @ R):
-            raise Mistake(
-                f"{where}: rot_x(angle) @ R is 'first R, then a turn about the "
+            raise Mistake(_(
+                "{where}: rot_x(angle) @ R is 'first R, then a turn about the "
                 "fixed x': it does not leave the axis R e_x in place. Undo R, turn "
                 "about x, redo R"
-            )
+            ).format(where=where))
         if np.allclose(got, R @ rot_x(angle)):
-            raise Mistake(
-                f"{where}: R @ rot_x(angle) is 'first a turn about x, then R': it "
+            raise Mistake(_(
+                "{where}: R @ rot_x(angle) is 'first a turn about x, then R': it "
                 "moves the axis R e_x. Undo R first (R.T), turn about x, then redo R"
-            )
+            ).format(where=where))
         if np.allclose(got, R.T @ rot_x(angle) @ R):
-            raise Mistake(
-                f"{where}: R.T @ rot_x(angle) @ R turns about R.T e_x, not R e_x: "
+            raise Mistake(_(
+                "{where}: R.T @ rot_x(angle) @ R turns about R.T e_x, not R e_x: "
                 "the matrix that acts first is on the right, so R.T goes there"
-            )
-        raise Mistake(
-            f"{where}: not the turn by {angle} about R e_x = "
-            f"{describe_value(R[:, 0])} (it should leave that axis in place; yours "
-            f"sends it to {describe_value(got @ R[:, 0])})"
-        )
+            ).format(where=where))
+        raise Mistake(_(
+            "{where}: not the turn by {angle} about R e_x = "
+            "{axis} (it should leave that axis in place; yours "
+            "sends it to {image})"
+        ).format(where=where, angle=angle, axis=describe_value(R[:, 0]),
+                 image=describe_value(got @ R[:, 0])))
 
 
 # ----------------------------------------------------------------------
@@ -106,22 +110,22 @@ def _is_rotation_cases():
     R = rot_z(0.7) @ rot_y(-1.1) @ rot_x(2.3)  # round-off: R^T R is not exactly I
     n = np.array([1.0, 2.0, 2.0]) / 3
     return (
-        ("a product of three rotations", R, True),
-        ("the reflection diag(1, 1, -1)", np.diag([1.0, 1.0, -1.0]), False),
-        ("the shear [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]] (det 1)",
+        (N_("a product of three rotations"), R, True),
+        (N_("the reflection diag(1, 1, -1)"), np.diag([1.0, 1.0, -1.0]), False),
+        (N_("the shear [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]] (det 1)"),
          np.array([[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), False),
-        ("2 R, a rotation scaled by 2", 2 * R, False),
-        ("the midpoint of the entries of I and a half turn",
+        (N_("2 R, a rotation scaled by 2"), 2 * R, False),
+        (N_("the midpoint of the entries of I and a half turn"),
          (np.eye(3) + rodrigues(n, np.pi)) / 2, False),
-        ("minus the identity (det -1)", -np.eye(3), False),
-        ("the identity", np.eye(3), True),
+        (N_("minus the identity (det -1)"), -np.eye(3), False),
+        (N_("the identity"), np.eye(3), True),
     )
 
 
 @exercise(
     "02-is-rotation",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write is_rotation(M) returning True exactly when the 3x3 array M is a "
         "rotation matrix (M^T M = I and det M = 1, within a tolerance 1e-9)."
     ),
@@ -136,29 +140,31 @@ def _is_rotation_cases():
 )
 def _check_is_rotation(answer):
     for name, M, expected in _is_rotation_cases():
-        where = f"is_rotation({name})"
+        where = f"is_rotation({_(name)})"  # name: English, tested below
         got = call(answer, M.copy(), what=where)
         if not isinstance(got, (bool, np.bool_)):
-            raise Mistake(f"{where} should be True or False, got {describe_value(got)}")
+            raise Mistake(_("{where} should be True or False, got {got}").format(
+                where=where, got=describe_value(got)))
         if bool(got) == expected:
             continue
         if expected:
-            raise Mistake(
-                f"{where} should be True: floating-point round-off makes M^T M "
+            raise Mistake(_(
+                "{where} should be True: floating-point round-off makes M^T M "
                 "differ from I by about 1e-16, so compare with a tolerance "
                 "(np.allclose, np.isclose), never with =="
-            )
+            ).format(where=where))
         if "reflection" in name or "det -1" in name:
-            raise Mistake(
-                f"{where} should be False: it satisfies M^T M = I but it is a "
+            raise Mistake(_(
+                "{where} should be False: it satisfies M^T M = I but it is a "
                 "reflection, det = -1; check the determinant too"
-            )
+            ).format(where=where))
         if "shear" in name:
-            raise Mistake(
-                f"{where} should be False: det = 1 but M^T M is not I (the columns "
+            raise Mistake(_(
+                "{where} should be False: det = 1 but M^T M is not I (the columns "
                 "are not perpendicular unit vectors); check M^T M = I too"
-            )
-        raise Mistake(f"{where} should be False: M^T M is not the identity")
+            ).format(where=where))
+        raise Mistake(_("{where} should be False: M^T M is not the identity").format(
+            where=where))
 
 
 # ----------------------------------------------------------------------
@@ -174,7 +180,7 @@ _ALPHAS = (np.pi / 2, 2.0, np.pi / 3, np.pi)
 @exercise(
     "02-smallest-det",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "For M(t) = (1 - t) R0 + t R1, with R1 = R0 followed by a turn of angle "
         "alpha (radians): write smallest_det(alpha) returning (t, det) where "
         "det M(t) is smallest over [0, 1], from the law of det M, by hand."
@@ -198,30 +204,33 @@ def _check_smallest_det(answer):
         except (TypeError, ValueError):
             got = None
         if got is None or got.shape != (2,):
-            raise Mistake(f"{where} should be two numbers (t, det), got "
-                          f"{describe_value(value)}")
+            raise Mistake(_("{where} should be two numbers (t, det), got "
+                            "{got}").format(where=where, got=describe_value(value)))
         t, det = got
         c = np.cos(alpha)
         if not 0 <= t <= 1:
-            raise Mistake(f"{where}: t = {t:.6g} is not in [0, 1], where t is a "
-                          "fraction of the way from R0 to R1, not an angle")
+            raise Mistake(_("{where}: t = {t:.6g} is not in [0, 1], where t is a "
+                            "fraction of the way from R0 to R1, not an angle").format(
+                                where=where, t=t))
         if not np.isclose(t, 0.5):
-            raise Mistake(f"{where}: det M(t) = 1 - 2t(1-t)(1 - cos alpha) is "
-                          "smallest where t(1-t) is largest; not at t = "
-                          f"{t:.6g}")
+            raise Mistake(_("{where}: det M(t) = 1 - 2t(1-t)(1 - cos alpha) is "
+                            "smallest where t(1-t) is largest; not at t = "
+                            "{t:.6g}").format(where=where, t=t))
         if np.isclose(det, 1 - (1 - c) / 4) and not np.isclose(c, 1):
-            raise Mistake(f"{where}: det = {det:.6g}: at t = 1/2, 2t(1-t) = 1/2; "
-                          "you forgot the factor 2 of the law")
+            raise Mistake(_("{where}: det = {det:.6g}: at t = 1/2, 2t(1-t) = 1/2; "
+                            "you forgot the factor 2 of the law").format(where=where, det=det))
         if np.isclose(det, 0.0) and not np.isclose(c, -1):
-            raise Mistake(f"{where}: det = 0 happens only for a half turn "
-                          "(alpha = pi); use the law with this alpha")
+            raise Mistake(_("{where}: det = 0 happens only for a half turn "
+                            "(alpha = pi); use the law with this alpha").format(where=where))
         if np.isclose(det, (1 + np.cos(np.deg2rad(alpha))) / 2):
-            raise Mistake(f"{where}: det = {det:.6g} treats alpha as degrees; "
-                          "alpha is in radians (np.cos takes radians)")
+            raise Mistake(_("{where}: det = {det:.6g} treats alpha as degrees; "
+                            "alpha is in radians (np.cos takes radians)").format(
+                                where=where, det=det))
         if np.isclose(det, np.cos(alpha / 2)) and not np.isclose(det, (1 + c) / 2):
-            raise Mistake(f"{where}: det = {det:.6g} = cos(alpha/2); the "
-                          "determinant is |z|^2, the modulus squared")
-        expect_close(det, (1 + c) / 2, f"{where}: the smallest det")
+            raise Mistake(_("{where}: det = {det:.6g} = cos(alpha/2); the "
+                            "determinant is |z|^2, the modulus squared").format(
+                                where=where, det=det))
+        expect_close(det, (1 + c) / 2, _("{where}: the smallest det").format(where=where))
 
 
 # ----------------------------------------------------------------------
@@ -233,15 +242,17 @@ _SINGULAR = (np.eye(3), rot_z(np.pi))
 def _rotation_or_mistake(M, which):
     err = np.abs(M.T @ M - np.eye(3)).max()
     if err > 1e-9:
-        raise Mistake(f"{which} is not a rotation: |M^T M - I| up to {err:.3g}")
+        raise Mistake(_("{which} is not a rotation: |M^T M - I| up to {err:.3g}").format(
+            which=which, err=err))
     if np.linalg.det(M) < 0:
-        raise Mistake(f"{which} has det -1: a reflection (or -I), not a rotation")
+        raise Mistake(_("{which} has det -1: a reflection (or -I), not a rotation").format(
+            which=which))
 
 
 @exercise(
     "02-singular-midpoint",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Give two rotation matrices (R0, R1), neither the identity times -1, "
         "whose entrywise midpoint (R0 + R1) / 2 is singular (det 0)."
     ),
@@ -261,24 +272,24 @@ def _check_singular_midpoint(answer):
     except (TypeError, ValueError):
         pair = None
     if pair is None or pair.shape != (2, 3, 3):
-        raise Mistake("the answer should be a pair (R0, R1) of 3x3 matrices, got "
-                      f"{describe_value(answer)}")
+        raise Mistake(_("the answer should be a pair (R0, R1) of 3x3 matrices, got "
+                        "{got}").format(got=describe_value(answer)))
     R0, R1 = pair
     _rotation_or_mistake(R0, "R0")
     _rotation_or_mistake(R1, "R1")
     if np.allclose(R0, R1):
-        raise Mistake("R1 = R0: the midpoint is R0 itself, a rotation (det 1)")
+        raise Mistake(_("R1 = R0: the midpoint is R0 itself, a rotation (det 1)"))
     det = np.linalg.det((R0 + R1) / 2)
     if abs(det) < 1e-12:
         return
     angle = np.arccos(np.clip((np.trace(R1 @ R0.T) - 1) / 2, -1, 1))
     if abs(det) < 1e-4:
-        raise Mistake(
-            f"nearly: the turn from R0 to R1 is {angle:.8f} rad, a rounded pi, and "
-            f"the midpoint's det is {det:.1e}; use np.pi"
-        )
-    raise Mistake(
-        f"the det of the midpoint is {det:.4g}: R1 is R0 followed by a turn of "
-        f"{np.rad2deg(angle):.1f} degrees; by the law of det M at t = 1/2, which "
+        raise Mistake(_(
+            "nearly: the turn from R0 to R1 is {angle:.8f} rad, a rounded pi, and "
+            "the midpoint's det is {det:.1e}; use np.pi"
+        ).format(angle=angle, det=det))
+    raise Mistake(_(
+        "the det of the midpoint is {det:.4g}: R1 is R0 followed by a turn of "
+        "{degrees:.1f} degrees; by the law of det M at t = 1/2, which "
         "turn makes it 0?"
-    )
+    ).format(det=det, degrees=np.rad2deg(angle)))

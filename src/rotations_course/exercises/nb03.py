@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close
 
 NOTEBOOK = "03-complex-numbers"
@@ -23,15 +24,15 @@ def _close(a, b, atol=1e-9):
 def _pair(got, context):
     """A learner's (real, imaginary) pair, or a Mistake saying what it is instead."""
     if isinstance(got, (complex, np.complexfloating)):
-        raise Mistake(
-            f"{context} should be a pair (real part, imaginary part) of real numbers, "
-            f"got the complex number {got}: the exercise asks you to use the formula"
-        )
+        raise Mistake(_(
+            "{context} should be a pair (real part, imaginary part) of real numbers, "
+            "got the complex number {got}: the exercise asks you to use the formula"
+        ).format(context=context, got=got))
     if not isinstance(got, (tuple, list)) or len(got) != 2:
-        raise Mistake(
-            f"{context} should be a pair (real part, imaginary part), got "
-            f"{describe_value(got)}"
-        )
+        raise Mistake(_(
+            "{context} should be a pair (real part, imaginary part), got "
+            "{got}"
+        ).format(context=context, got=describe_value(got)))
     return got
 
 
@@ -49,7 +50,7 @@ _Z = 0.8 - 0.3j
 @exercise(
     "03-half-angle",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write half_angle(theta) returning a unit complex number w such that "
         "w * z * w is z turned by theta (radians) for every z."
     ),
@@ -70,30 +71,32 @@ def _check_half_angle(answer):
         try:
             w = complex(value)
         except (TypeError, ValueError):
-            raise Mistake(f"{where} should be a complex number, got "
-                          f"{describe_value(value)}") from None
+            raise Mistake(_("{where} should be a complex number, got "
+                            "{got}").format(where=where, got=describe_value(value))) from None
         if not math.isclose(abs(w), 1.0, abs_tol=1e-9):
-            raise Mistake(
-                f"{where} = {w:.6g} is not a unit number (|w| = {abs(w):.6g}): then "
+            raise Mistake(_(
+                "{where} = {w:.6g} is not a unit number (|w| = {modulus:.6g}): then "
                 "w z w also stretches z by |w|^2"
-            )
+            ).format(where=where, w=w, modulus=abs(w)))
         target = cmath.exp(1j * theta) * _Z
         got = w * _Z * w
         if _close(got, target):
             continue
         if _close(got, cmath.exp(2j * theta) * _Z):
-            raise Mistake(f"{where}: with w = e^(i theta), w z w turns by 2 theta: "
-                          "each side turns by arg w, and the two turns add")
+            raise Mistake(_("{where}: with w = e^(i theta), w z w turns by 2 theta: "
+                            "each side turns by arg w, and the two turns add").format(
+                                where=where))
         if _close(got, cmath.exp(-1j * theta) * _Z):
-            raise Mistake(f"{where}: your w z w turns by -theta; the sense is "
-                          "counter-clockwise for theta > 0")
+            raise Mistake(_("{where}: your w z w turns by -theta; the sense is "
+                            "counter-clockwise for theta > 0").format(where=where))
         if _close(w, cmath.exp(1j * math.radians(theta) / 2)):
-            raise Mistake(f"{where}: theta is in radians, not degrees")
-        raise Mistake(
-            f"{where}: w z w turns z by {math.degrees(cmath.phase(got / _Z)):.4g} "
-            f"degrees, not by theta = {math.degrees(theta):.4g}: w z w = w^2 z, so "
+            raise Mistake(_("{where}: theta is in radians, not degrees").format(where=where))
+        raise Mistake(_(
+            "{where}: w z w turns z by {turned:.4g} "
+            "degrees, not by theta = {theta:.4g}: w z w = w^2 z, so "
             "what must w^2 be?"
-        )
+        ).format(where=where, turned=math.degrees(cmath.phase(got / _Z)),
+                 theta=math.degrees(theta)))
 
 
 # ----------------------------------------------------------------------
@@ -106,7 +109,7 @@ def _polar(z):
 @exercise(
     "03-polar",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write polar(z) returning (r, theta), the modulus and the argument in "
         "(-pi, pi] of the complex number z, from z.real and z.imag."
     ),
@@ -125,34 +128,35 @@ def _check_polar(answer):
         got = _pair(call(answer, z), context)
         r, theta = _polar(z)
         if _close(got[0], r * r) and not _close(r, r * r):
-            raise Mistake(
-                f"{context}: the modulus is sqrt(x**2 + y**2) = {r:.4f}, you got "
-                f"{got[0]:.4f} = x**2 + y**2 (the square root is missing)"
-            )
+            raise Mistake(_(
+                "{context}: the modulus is sqrt(x**2 + y**2) = {r:.4f}, you got "
+                "{got:.4f} = x**2 + y**2 (the square root is missing)"
+            ).format(context=context, r=r, got=got[0]))
         if not _close(got[0], r):
-            raise Mistake(f"{context}: the modulus should be {r:.4f}, got "
-                          f"{describe_value(got[0])}")
+            raise Mistake(_("{context}: the modulus should be {r:.4f}, got "
+                            "{got}").format(context=context, r=r,
+                                            got=describe_value(got[0])))
         if _close(got[1], math.degrees(theta)) and not _close(theta, 0):
-            raise Mistake(
-                f"{context}: the argument should be {theta:.4f} rad, you got "
-                f"{got[1]:.4f}, which is in degrees: answer in radians"
-            )
+            raise Mistake(_(
+                "{context}: the argument should be {theta:.4f} rad, you got "
+                "{got:.4f}, which is in degrees: answer in radians"
+            ).format(context=context, theta=theta, got=got[1]))
         if (z.real != 0 and _close(got[1], math.atan(z.imag / z.real))
                 and not _close(got[1], theta)):
-            raise Mistake(
-                f"{context}: the argument should be {theta:.4f}, got {got[1]:.4f} = "
-                f"atan(y/x), which is off by pi in the left half-plane (x < 0): use "
-                f"atan2(y, x), which looks at the signs of x and y"
-            )
+            raise Mistake(_(
+                "{context}: the argument should be {theta:.4f}, got {got:.4f} = "
+                "atan(y/x), which is off by pi in the left half-plane (x < 0): use "
+                "atan2(y, x), which looks at the signs of x and y"
+            ).format(context=context, theta=theta, got=got[1]))
         if _close(got[1], math.atan2(z.real, z.imag)) and not _close(got[1], theta):
-            raise Mistake(
-                f"{context}: the argument should be {theta:.4f}, got {got[1]:.4f}: the "
-                f"arguments of atan2 are swapped, it is atan2(y, x)"
-            )
+            raise Mistake(_(
+                "{context}: the argument should be {theta:.4f}, got {got:.4f}: the "
+                "arguments of atan2 are swapped, it is atan2(y, x)"
+            ).format(context=context, theta=theta, got=got[1]))
         if not _close(got[1], theta):
-            raise Mistake(
-                f"{context}: the argument should be {theta:.4f}, got {describe_value(got[1])}"
-            )
+            raise Mistake(_(
+                "{context}: the argument should be {theta:.4f}, got {got}"
+            ).format(context=context, theta=theta, got=describe_value(got[1])))
 
 
 # ----------------------------------------------------------------------
@@ -165,7 +169,7 @@ def _rotate_about(z, c, theta):
 @exercise(
     "03-rotate-about",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write rotate_about(z, c, theta) returning the point z turned by the angle "
         "theta (radians, counter-clockwise) about the centre c, all complex."
     ),
@@ -184,17 +188,19 @@ def _check_rotate_about(answer):
         want = _rotate_about(z, c, theta)
         e = cmath.exp(1j * theta)
         traps = [
-            (e * (z - c), "you turned z - c but forgot to add c back"),
-            (e * z, "you turned z about the origin, not about c: turn z - c, then add c"),
+            (e * (z - c), N_("you turned z - c but forgot to add c back")),
+            (e * z, N_("you turned z about the origin, not about c: turn z - c, then add c")),
             (c + e.conjugate() * (z - c),
-             "you turned clockwise: a positive angle is counter-clockwise, e^(i theta)"),
-            (c + e * z, "turn the offset z - c, not z itself"),
+             N_("you turned clockwise: a positive angle is counter-clockwise, e^(i theta)")),
+            (c + e * z, N_("turn the offset z - c, not z itself")),
         ]
         for value, text in traps:
             if _close(got, value) and not _close(got, want):
-                raise Mistake(f"{context}: expected {want:.4f}, got {value:.4f}: {text}")
+                raise Mistake(_("{context}: expected {want:.4f}, got {value:.4f}: {text}").format(
+                    context=context, want=want, value=value, text=_(text)))
         if not _close(got, want):
-            raise Mistake(f"{context}: expected {want:.4f}, got {describe_value(got)}")
+            raise Mistake(_("{context}: expected {want:.4f}, got {got}").format(
+                context=context, want=want, got=describe_value(got)))
 
 
 # ----------------------------------------------------------------------
@@ -207,7 +213,7 @@ def _as_matrix(z):
 @exercise(
     "03-matrix",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write as_matrix(z) returning the 2x2 real NumPy array M such that "
         "M @ (u, v) gives the real and imaginary parts of z (u + iv)."
     ),
@@ -224,14 +230,14 @@ def _check_matrix(answer):
         got = np.asarray(call(answer, z))
         want = _as_matrix(z)
         if got.shape == (2, 2) and _close(got, want.T) and not _close(got, want):
-            raise Mistake(
-                f"{context}: expected {describe_value(want)}, got the transpose, which "
-                f"is the matrix of the conjugate {z.conjugate()}: the first column is "
-                f"z times 1, i.e. (x, y)"
-            )
+            raise Mistake(_(
+                "{context}: expected {want}, got the transpose, which "
+                "is the matrix of the conjugate {conjugate}: the first column is "
+                "z times 1, i.e. (x, y)"
+            ).format(context=context, want=describe_value(want), conjugate=z.conjugate()))
         if got.shape == (2, 2) and not _close(got, want):
-            raise Mistake(
-                f"{context}: expected {describe_value(want)}, got {describe_value(got)}; "
-                f"its columns should be z*1 = (x, y) and z*i = (-y, x)"
-            )
+            raise Mistake(_(
+                "{context}: expected {want}, got {got}; "
+                "its columns should be z*1 = (x, y) and z*i = (-y, x)"
+            ).format(context=context, want=describe_value(want), got=describe_value(got)))
         expect_close(got, want, context)
