@@ -8,6 +8,7 @@ import sympy as sp
 from rotations import Quaternion
 
 from ..algebra import i, j, k
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close, require_quaternion
 
 NOTEBOOK = "04-quaternion-algebra"
@@ -27,7 +28,7 @@ Q = Quaternion(2, -1, 1, 3)
 @exercise(
     "04-product-by-hand",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "By hand, compute p q for p = 1 + 2i + 3j + 4k and q = 2 - i + j + 3k, "
         "and type the result as Quaternion(w, x, y, z) of numbers (not a SymPy "
         "expression); check it with Quaternion(1, 2, 3, 4) * Quaternion(2, -1, 1, 3)."
@@ -43,25 +44,26 @@ Q = Quaternion(2, -1, 1, 3)
     ],
 )
 def _check_product(answer):
-    context = "p q for p = 1 + 2i + 3j + 4k, q = 2 - i + j + 3k"
+    context = _("p q for p = 1 + 2i + 3j + 4k, q = 2 - i + j + 3k")
     if isinstance(answer, sp.Basic):
         raise Mistake(
-            f"{context} should be a Quaternion, got the SymPy expression {answer}: in "
-            f"notebook 04, i, j, k are SymPy symbols; type the numbers as "
-            f"Quaternion(w, x, y, z), scalar first"
+            _("{context} should be a Quaternion, got the SymPy expression {answer}: in "
+              "notebook 04, i, j, k are SymPy symbols; type the numbers as "
+              "Quaternion(w, x, y, z), scalar first").format(context=context, answer=answer)
         )
     require_quaternion(answer, context)
     want = P * Q
     if _same(answer, Q * P) and not _same(answer, want):
         raise Mistake(
-            f"{context}: you found {Q * P}, which is q p, the product in the other "
-            f"order: the cross product V x V' changes sign when the factors swap"
+            _("{context}: you found {found}, which is q p, the product in the other "
+              "order: the cross product V x V' changes sign when the factors swap").format(
+                context=context, found=Q * P)
         )
     if (np.isclose(float(answer.w), 2 + 13) and not np.isclose(float(answer.w), want.w)):
         raise Mistake(
-            f"{context}: the scalar part should be a a' - V.V' = 2 - 13 = -11, you got "
-            f"{float(answer.w):g} = a a' + V.V': i**2 = j**2 = k**2 = -1 bring a minus "
-            f"sign"
+            _("{context}: the scalar part should be a a' - V.V' = 2 - 13 = -11, you got "
+              "{got:g} = a a' + V.V': i**2 = j**2 = k**2 = -1 bring a minus "
+              "sign").format(context=context, got=float(answer.w))
         )
     expect_close(answer, want, context)
 
@@ -82,7 +84,7 @@ _DIVIDE_CASES = (
 @exercise(
     "04-left-divide",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write left_divide(a, b) returning the quaternion x such that a * x == b "
         "(a is not zero)."
     ),
@@ -103,17 +105,18 @@ def _check_left_divide(answer):
             continue
         if _same(got, b * a.inverse()):
             raise Mistake(
-                f"{where}: b a^-1 solves x * a = b, not a * x = b: the product does "
-                "not commute, so multiply by a^-1 on the side where a is"
+                _("{where}: b a^-1 solves x * a = b, not a * x = b: the product does "
+                  "not commute, so multiply by a^-1 on the side where a is").format(where=where)
             )
         if _same(got, a.conjugate() * b):
             raise Mistake(
-                f"{where}: a* b is right only when a is a unit quaternion; here "
-                f"a is not a unit quaternion (|a|^2 = {float(a.norm2()):g}): "
-                "a^-1 = a* / |a|^2"
+                _("{where}: a* b is right only when a is a unit quaternion; here "
+                  "a is not a unit quaternion (|a|^2 = {norm2:g}): "
+                  "a^-1 = a* / |a|^2").format(where=where, norm2=float(a.norm2()))
             )
-        raise Mistake(f"{where}: expected {want}, got {got}; check: a * x should "
-                      f"be b, yours gives {a * got}")
+        raise Mistake(_("{where}: expected {want}, got {got}; check: a * x should "
+                        "be b, yours gives {product}").format(
+                            where=where, want=want, got=got, product=a * got))
 
 
 # ----------------------------------------------------------------------
@@ -134,7 +137,7 @@ _COMMUTE_CASES = (
 @exercise(
     "04-commutes-with-i",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write commutes_with_i(q) returning True exactly when q i = i q, from the "
         "components of q only (without multiplying quaternions)."
     ),
@@ -155,19 +158,22 @@ def _check_commutes_with_i(answer):
         where = f"commutes_with_i({q})"
         got = call(answer, q, what=where)
         if not isinstance(got, (bool, np.bool_)):
-            raise Mistake(f"{where} should be True or False, got {describe_value(got)}")
+            raise Mistake(_("{where} should be True or False, got {got}").format(
+                where=where, got=describe_value(got)))
         expected = (q * unit_i).allclose(unit_i * q, atol=1e-12)
         if bool(got) == expected:
             continue
         if expected:
             raise Mistake(
-                f"{where} should be True: q i - i q = 2 V x i, and V = "
-                f"{describe_value(np.array([q.x, q.y, q.z], dtype=float))} is "
-                "parallel to i (or zero): every a + b i commutes with i"
+                _("{where} should be True: q i - i q = 2 V x i, and V = "
+                  "{vector} is "
+                  "parallel to i (or zero): every a + b i commutes with i").format(
+                    where=where,
+                    vector=describe_value(np.array([q.x, q.y, q.z], dtype=float)))
             )
         raise Mistake(
-            f"{where} should be False: q i - i q = 2 V x i is not zero, as V has a "
-            "part across i (in j or k)"
+            _("{where} should be False: q i - i q = 2 V x i is not zero, as V has a "
+              "part across i (in j or k)").format(where=where)
         )
 
 
@@ -185,7 +191,7 @@ _UNITS = [Quaternion(*row) for row in np.vstack([np.eye(4)[1:], -np.eye(4)[1:]])
 @exercise(
     "04-roots-of-minus-one",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Give a tuple of three different quaternions, none of them +-i, +-j or "
         "+-k, whose square is -1."
     ),
@@ -206,28 +212,31 @@ def _check_roots(answer):
     except TypeError:
         roots = None
     if roots is None or len(roots) != 3:
-        raise Mistake(f"the answer should be a tuple of three quaternions, got "
-                      f"{describe_value(answer)}")
+        raise Mistake(_("the answer should be a tuple of three quaternions, got "
+                        "{answer}").format(answer=describe_value(answer)))
     for n, r in enumerate(roots):
-        require_quaternion(r, f"quaternion {n + 1}")
+        require_quaternion(r, _("quaternion {number}").format(number=n + 1))
         if any(_same(r, u) for u in _UNITS):
-            raise Mistake(f"quaternion {n + 1}, {r}, is one of the units themselves; "
-                          "find others")
+            raise Mistake(_("quaternion {number}, {root}, is one of the units themselves; "
+                            "find others").format(number=n + 1, root=r))
         square = r * r
         if _same(square, Quaternion(-1, 0, 0, 0)):
             continue
         if not np.isclose(float(r.w), 0.0):
             raise Mistake(
-                f"quaternion {n + 1}, {r}: its square is {square}, not -1: a scalar "
-                "part a != 0 adds a vector part 2 a V to the square"
+                _("quaternion {number}, {root}: its square is {square}, not -1: a scalar "
+                  "part a != 0 adds a vector part 2 a V to the square").format(
+                    number=n + 1, root=r, square=square)
             )
         raise Mistake(
-            f"quaternion {n + 1}, {r}: its square is {square} = -|V|^2: V is not a "
-            "unit vector (|V|^2 = "
-            f"{float(r.x) ** 2 + float(r.y) ** 2 + float(r.z) ** 2:g})"
+            _("quaternion {number}, {root}: its square is {square} = -|V|^2: V is not a "
+              "unit vector (|V|^2 = "
+              "{norm2:g})").format(
+                number=n + 1, root=r, square=square,
+                norm2=float(r.x) ** 2 + float(r.y) ** 2 + float(r.z) ** 2)
         )
     for m in range(3):
         for n in range(m):
             if _same(roots[m], roots[n]):
-                raise Mistake(f"quaternions {n + 1} and {m + 1} are the same: give "
-                              "three different ones")
+                raise Mistake(_("quaternions {first} and {second} are the same: give "
+                                "three different ones").format(first=n + 1, second=m + 1))

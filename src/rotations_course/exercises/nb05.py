@@ -7,6 +7,7 @@ import numpy as np
 from rotations.quaternion import Quaternion
 from rotations.quaternion import same_rotation as _same_rotation
 
+from ..i18n import N_, _
 from . import (
     Mistake,
     call,
@@ -57,7 +58,7 @@ _AXIS_ANGLE_CASES = (
 @exercise(
     "05-axis-angle",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write axis_angle_to_quaternion(axis, angle), the unit quaternion of the "
         "rotation by angle (radians) about axis (any non-zero 3-vector)."
     ),
@@ -71,25 +72,26 @@ _AXIS_ANGLE_CASES = (
 )
 def _axis_angle(answer):
     for axis, angle in _AXIS_ANGLE_CASES:
-        context = (
-            f"axis_angle_to_quaternion({describe_value(np.array(axis))}, "
-            f"{np.rad2deg(angle):.0f} degrees)"
-        )
+        context = _("axis_angle_to_quaternion({axis}, {angle:.0f} degrees)").format(
+            axis=describe_value(np.array(axis)), angle=np.rad2deg(angle))
         got = require_quaternion(call(answer, axis, angle, what=context), context)
         expected = Quaternion.from_axis_angle(axis, angle)
         if _same_rotation(got, expected):
             continue
         if _same_rotation(got, _full_angle(axis, angle)):
             raise Mistake(
-                f"{context}: you used the full angle; q (0 + v) q* turns by twice "
-                f"the angle of q, so use half the angle: cos(angle/2) + sin(angle/2) n "
-                f"(expected {describe_value(expected)}, got {describe_value(got)})"
+                _("{context}: you used the full angle; q (0 + v) q* turns by twice "
+                  "the angle of q, so use half the angle: cos(angle/2) + sin(angle/2) n "
+                  "(expected {expected}, got {got})").format(
+                    context=context, expected=describe_value(expected),
+                    got=describe_value(got))
             )
         norm = float(np.sqrt(float(got.norm2())))
         if abs(norm - 1) > 1e-6:
             raise Mistake(
-                f"{context}: the result has norm {norm:.4f}, not 1; normalise the axis "
-                f"first, n = axis / |axis| (expected {describe_value(expected)})"
+                _("{context}: the result has norm {norm:.4f}, not 1; normalise the axis "
+                  "first, n = axis / |axis| (expected {expected})").format(
+                    context=context, norm=norm, expected=describe_value(expected))
             )
         expect_same_rotation(got, expected, context)
 
@@ -104,7 +106,7 @@ _QX = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
 @exercise(
     "05-compose",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "With qz, a quarter turn about z, and qx, a quarter turn about x, give the "
         "quaternion of the rotation 'first qz, then qx'."
     ),
@@ -116,21 +118,21 @@ _QX = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
     ],
 )
 def _compose(answer):
-    got = require_quaternion(answer, "the answer")
+    got = require_quaternion(answer, _("the answer"))
     expected = _QX * _QZ
     if _same_rotation(got, expected):
         return
     if _same_rotation(got, _QZ * _QX):
         raise Mistake(
-            "you wrote qz * qx, which is 'first qx, then qz': as with matrices "
-            "(R2 R1 v), the rotation applied first stands on the right"
+            _("you wrote qz * qx, which is 'first qx, then qz': as with matrices "
+              "(R2 R1 v), the rotation applied first stands on the right")
         )
     if got.allclose(_QX + _QZ, atol=1e-9):
         raise Mistake(
-            "a sum of quaternions is not the composition of their rotations "
-            "(it is not even a unit quaternion): multiply them"
+            _("a sum of quaternions is not the composition of their rotations "
+              "(it is not even a unit quaternion): multiply them")
         )
-    expect_same_rotation(got, expected, "first qz, then qx")
+    expect_same_rotation(got, expected, _("first qz, then qx"))
 
 
 # ----------------------------------------------------------------------
@@ -158,7 +160,7 @@ _ROTATE_CASES = (
 @exercise(
     "05-rotate",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write rotate_by_hand(q, v) returning the vector part of q (0 + v) q* as an "
         "array of 3 numbers, with Quaternion.pure (Quaternion.pure(v) is 0 + v), "
         "products and conjugate only."
@@ -176,8 +178,8 @@ def _rotate(answer):
         got = call(answer, q, np.array(v), what=context)
         if isinstance(got, Quaternion):
             raise Mistake(
-                f"{context} returned the Quaternion {got}; return its vector part, "
-                "an array of 3 numbers (.vector)"
+                _("{context} returned the Quaternion {got}; return its vector part, "
+                  "an array of 3 numbers (.vector)").format(context=context, got=got)
             )
         expected = q.to_matrix() @ np.array(v)
         try:
@@ -189,13 +191,15 @@ def _rotate(answer):
                 arr, expected, atol=1e-9
             ):
                 raise Mistake(
-                    f"{context}: you computed q (0 + v) alone; multiply by q* on the "
-                    f"right too (expected {describe_value(expected)}, got "
-                    f"{describe_value(arr)})"
+                    _("{context}: you computed q (0 + v) alone; multiply by q* on the "
+                      "right too (expected {expected}, got "
+                      "{got})").format(context=context, expected=describe_value(expected),
+                                       got=describe_value(arr))
                 )
             if np.allclose(arr, q.conjugate().to_matrix() @ np.array(v), atol=1e-9):
                 raise Mistake(
-                    f"{context}: q* (0 + v) q rotates by the opposite angle; q goes "
-                    f"on the left and q* on the right (expected {describe_value(expected)})"
+                    _("{context}: q* (0 + v) q rotates by the opposite angle; q goes "
+                      "on the left and q* on the right (expected {expected})").format(
+                        context=context, expected=describe_value(expected))
                 )
         expect_close(got, expected, context)
