@@ -12,6 +12,7 @@ from rotations.interpolation import angular_distance, nlerp, slerp
 from rotations.quaternion import Quaternion
 from rotations.quaternion import same_rotation as _close_up_to_sign
 
+from ..i18n import N_, _
 from . import (
     Mistake,
     call,
@@ -113,15 +114,15 @@ def _call_slerp(answer, q, r, t, context, trap=None):
     except Mistake as m:
         if trap is None:
             raise
-        raise Mistake(f"{m}; {trap}") from None
+        raise Mistake(_("{mistake}; {trap}").format(mistake=m, trap=_(trap))) from None
     return require_quaternion(got, context)
 
 
-_THETA_ZERO_TRAP = (
+_THETA_ZERO_TRAP = N_(
     "here q = r, so θ = 0 and sin θ = 0: sin((1-t)θ) / sin θ is 0/0; when θ "
     "is (nearly) 0, return the limit, the normalised lerp (1-t) q + t r (or q)"
 )
-_CLIP_TRAP = (
+_CLIP_TRAP = N_(
     "here q = r, but q·r is computed as 1.0000000000000002 by rounding, and "
     "arccos of a number above 1 is NaN: clip q·r to at most 1 before arccos"
 )
@@ -130,7 +131,7 @@ _CLIP_TRAP = (
 @exercise(
     "06-slerp",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write my_slerp(q, r, t) with the sine-weight formula: the short way "
         "(replace r by -r when q·r < 0), finite at θ = 0, robust to rounding."
     ),
@@ -148,53 +149,58 @@ _CLIP_TRAP = (
 def _slerp_check(answer):
     # 1. A generic pair, at the ends and in between.
     for t in (0.0, 1.0, 0.25, 0.5):
-        context = f"my_slerp(q, r, {t:g}) with q = {_Q}, r = {_R}"
+        context = _("my_slerp(q, r, {t:g}) with q = {q}, r = {r}").format(t=t, q=_Q, r=_R)
         got = _call_slerp(answer, _Q, _R, t, context)
         expected = slerp(_Q, _R, t)
         if _has_nan(got):
-            raise Mistake(f"{context}: got NaN ({got}); expected {expected}")
+            raise Mistake(_("{context}: got NaN ({got}); expected {expected}").format(
+                context=context, got=got, expected=expected))
         if _close_up_to_sign(got, expected):
             continue
         if _close_up_to_sign(got, nlerp(_Q, _R, t)):
-            raise Mistake(
-                f"{context}: that is nlerp, the normalised chord: the right path at the "
-                f"wrong speed; use the sine weights (expected {expected}, got {got})"
-            )
+            raise Mistake(_(
+                "{context}: that is nlerp, the normalised chord: the right path at the "
+                "wrong speed; use the sine weights (expected {expected}, got {got})"
+            ).format(context=context, expected=expected, got=got))
         if _close_up_to_sign(got, _slerp_3d_angle(_Q, _R, t)):
-            raise Mistake(
-                f"{context}: θ is the 4-D angle between q and r, arccos(q·r), half the "
-                f"3-D rotation angle; you used 2 arccos(q·r) (expected {expected}, "
-                f"got {got})"
-            )
+            raise Mistake(_(
+                "{context}: θ is the 4-D angle between q and r, arccos(q·r), half the "
+                "3-D rotation angle; you used 2 arccos(q·r) (expected {expected}, "
+                "got {got})"
+            ).format(context=context, expected=expected, got=got))
         expect_same_rotation(got, expected, context)
     # 2. theta = 0 exactly.
-    context = f"my_slerp(q, q, 0.3) with q = {_SAME} (θ = 0)"
+    context = _("my_slerp(q, q, 0.3) with q = {q} (θ = 0)").format(q=_SAME)
     got = _call_slerp(answer, _SAME, _SAME, 0.3, context, trap=_THETA_ZERO_TRAP)
     if _has_nan(got):
-        raise Mistake(f"{context}: got NaN; {_THETA_ZERO_TRAP}")
+        raise Mistake(_("{context}: got NaN; {trap}").format(
+            context=context, trap=_(_THETA_ZERO_TRAP)))
     expect_same_rotation(got, _SAME, context)
     # 3. q . r < 0: the short way is towards -r.
     r = -_R
     for t in (0.5, 0.25):
-        context = f"my_slerp(q, r, {t:g}) with q = {_Q}, r = {r} (q·r < 0)"
+        context = _("my_slerp(q, r, {t:g}) with q = {q}, r = {r} (q·r < 0)").format(
+            t=t, q=_Q, r=r)
         got = _call_slerp(answer, _Q, r, t, context)
         expected = slerp(_Q, r, t)
         if _close_up_to_sign(got, expected):
             continue
         if _close_up_to_sign(got, slerp(_Q, r, t, shortest=False)):
-            raise Mistake(
-                f"{context}: you forgot the sign flip when q·r < 0: this path turns "
-                f"{np.rad2deg(2 * np.arccos(_Q.dot(r))):.1f} degrees the long way; "
-                f"replace r by -r (the same rotation) to turn "
-                f"{np.rad2deg(angular_distance(_Q, r)):.1f} degrees (expected "
-                f"{expected}, got {got})"
-            )
+            raise Mistake(_(
+                "{context}: you forgot the sign flip when q·r < 0: this path turns "
+                "{long:.1f} degrees the long way; "
+                "replace r by -r (the same rotation) to turn "
+                "{short:.1f} degrees (expected "
+                "{expected}, got {got})"
+            ).format(context=context, long=np.rad2deg(2 * np.arccos(_Q.dot(r))),
+                     short=np.rad2deg(angular_distance(_Q, r)), expected=expected, got=got))
         expect_same_rotation(got, expected, context)
     # 4. q = r with q . r rounded above 1.
-    context = f"my_slerp(q, q, 0.5) with q = {_ROUNDED}"
+    context = _("my_slerp(q, q, 0.5) with q = {q}").format(q=_ROUNDED)
     got = _call_slerp(answer, _ROUNDED, _ROUNDED, 0.5, context, trap=_CLIP_TRAP)
     if _has_nan(got):
-        raise Mistake(f"{context}: got NaN; {_CLIP_TRAP}")
+        raise Mistake(_("{context}: got NaN; {trap}").format(
+            context=context, trap=_(_CLIP_TRAP)))
     expect_same_rotation(got, _ROUNDED, context)
 
 
@@ -212,7 +218,7 @@ def _angle_solution(q, r):
 @exercise(
     "06-angle-between",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write rotation_angle_between(q, r), the 3-D angle (radians, in [0, pi]) "
         "of the rotation taking orientation q to orientation r."
     ),
@@ -227,7 +233,7 @@ def _angle_check(answer):
     cases = (
         (_Q, _R, "q·r > 0"),
         (_Q, -_R, "q·r < 0"),
-        (_ROUNDED, _ROUNDED, "q = r, with q·r rounded to 1.0000000000000002"),
+        (_ROUNDED, _ROUNDED, _("q = r, with q·r rounded to 1.0000000000000002")),
     )
     for q, r, note in cases:
         context = f"rotation_angle_between({q}, {r}) ({note})"
@@ -237,26 +243,25 @@ def _angle_check(answer):
         try:
             value = float(got)
         except (TypeError, ValueError):
-            raise Mistake(
-                f"{context} should be a number, got {describe_value(got)}"
-            ) from None
+            raise Mistake(_("{context} should be a number, got {value}").format(
+                context=context, value=describe_value(got))) from None
         if np.isnan(value):
-            raise Mistake(
-                f"{context}: got NaN; q·r is computed as {q.dot(r)!r} by rounding and "
+            raise Mistake(_(
+                "{context}: got NaN; q·r is computed as {dot!r} by rounding and "
                 "arccos of a number above 1 is NaN: clip |q·r| to at most 1"
-            )
+            ).format(context=context, dot=q.dot(r)))
         if abs(value - expected) < 1e-9:
             continue
         if expected > 0 and abs(value - expected / 2) < 1e-9:
-            raise Mistake(
-                f"{context}: expected {expected:.6f}, got {value:.6f}: arccos(q·r) is "
+            raise Mistake(_(
+                "{context}: expected {expected:.6f}, got {value:.6f}: arccos(q·r) is "
                 "the 4-D angle between q and r, half the 3-D rotation angle"
-            )
+            ).format(context=context, expected=expected, value=value))
         if abs(value - (2 * np.pi - expected)) < 1e-9:
-            raise Mistake(
-                f"{context}: expected {expected:.6f}, got {value:.6f}, the long way "
+            raise Mistake(_(
+                "{context}: expected {expected:.6f}, got {value:.6f}, the long way "
                 "round: -r is the same orientation as r, so use |q·r|"
-            )
+            ).format(context=context, expected=expected, value=value))
         expect_close(value, expected, context)
 
 
@@ -270,7 +275,7 @@ def _power_solution(q, r, t):
 @exercise(
     "06-power-form",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write power_slerp(q, r, t) = (r q^-1)^t q with the Quaternion operations "
         "*, inverse() and ** (q·r > 0 in the checks)."
     ),
@@ -283,28 +288,28 @@ def _power_solution(q, r, t):
 )
 def _power_check(answer):
     for t in (0.0, 1.0, 0.3, 0.8):
-        context = f"power_slerp(q, r, {t:g}) with q = {_Q}, r = {_R}"
+        context = _("power_slerp(q, r, {t:g}) with q = {q}, r = {r}").format(t=t, q=_Q, r=_R)
         with _quiet():
             got = require_quaternion(call(answer, _Q, _R, t, what=context), context)
         expected = slerp(_Q, _R, t)
         if _close_up_to_sign(got, expected):
             continue
         if t == 0.0:
-            raise Mistake(
-                f"{context}: s(0) should be q = {_Q}, got {got}; multiply "
+            raise Mistake(_(
+                "{context}: s(0) should be q = {q}, got {got}; multiply "
                 "(r q^-1)^t by q on the right"
-            )
+            ).format(context=context, q=_Q, got=got))
         if _close_up_to_sign(got, _Q.inverse() * _R * _Q) and t == 1.0:
-            raise Mistake(
-                f"{context}: s(1) should be r, got q^-1 r q = {got}; q^-1 r is the turn "
+            raise Mistake(_(
+                "{context}: s(1) should be r, got q^-1 r q = {got}; q^-1 r is the turn "
                 "from q to r in the body frame and belongs on the right, q (q^-1 r)^t; "
                 "on the left of q use r q^-1"
-            )
+            ).format(context=context, got=got))
         if _close_up_to_sign(got, _Q ** (1 - t) * _R**t):
-            raise Mistake(
-                f"{context}: q^(1-t) r^t is not slerp because quaternions do not "
-                f"commute (expected {expected}, got {got})"
-            )
+            raise Mistake(_(
+                "{context}: q^(1-t) r^t is not slerp because quaternions do not "
+                "commute (expected {expected}, got {got})"
+            ).format(context=context, expected=expected, got=got))
         expect_same_rotation(got, expected, context)
 
 
@@ -364,7 +369,7 @@ _K2 = Quaternion.from_axis_angle([0.0, 1.0, 2.0], 1.6) * _K1
 @exercise(
     "06-squad-controls",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write squad_controls(q_prev, q, q_next, d_prev, d_next) returning (a, b): "
         "the control point leaving q and the one arriving at q, for segments lasting "
         "d_prev (before q) and d_next (after q), so that squad's angular velocity is "
@@ -379,42 +384,45 @@ _K2 = Quaternion.from_axis_angle([0.0, 1.0, 2.0], 1.6) * _K1
 )
 def _controls_check(answer):
     for d_prev, d_next in ((1.0, 1.0), (1.0, 4.0), (2.0, 0.5)):
-        context = (f"squad_controls(q_prev, q, q_next, {d_prev:g}, {d_next:g}) with "
-                   f"q_prev = {_K0}, q = {_K1}, q_next = {_K2}")
+        context = _("squad_controls(q_prev, q, q_next, {d_prev:g}, {d_next:g}) with "
+                    "q_prev = {q_prev}, q = {q}, q_next = {q_next}").format(
+            d_prev=d_prev, d_next=d_next, q_prev=_K0, q=_K1, q_next=_K2)
         with _quiet():
             got = call(answer, _K0, _K1, _K2, d_prev, d_next, what=context)
         if not (isinstance(got, tuple) and len(got) == 2):
-            raise Mistake(f"{context} should return a pair (a, b), got {describe_value(got)}")
+            raise Mistake(_("{context} should return a pair (a, b), got {value}").format(
+                context=context, value=describe_value(got)))
         a = require_quaternion(got[0], context + ", a")
         b = require_quaternion(got[1], context + ", b")
         if _has_nan(a) or _has_nan(b):
-            raise Mistake(f"{context}: got NaN in (a, b) = ({a}, {b})")
+            raise Mistake(_("{context}: got NaN in (a, b) = ({a}, {b})").format(
+                context=context, a=a, b=b))
         jump, speed = _velocity_jump(_K0, _K1, _K2, d_prev, d_next, a, b)
         if jump < 1e-4 * max(1.0, speed):
             continue
         if d_prev == d_next:
-            raise Mistake(
-                f"{context}: with equal intervals the velocity jumps at q by {jump:.3g} "
-                f"rad per unit time; both points are then Shoemake's "
+            raise Mistake(_(
+                "{context}: with equal intervals the velocity jumps at q by {jump:.3g} "
+                "rad per unit time; both points are then Shoemake's "
                 "s = q exp(-(log(q^-1 q_next) + log(q^-1 q_prev)) / 4)"
-            )
+            ).format(context=context, jump=jump))
         back = _velocity_jump(_K0, _K1, _K2, d_prev, d_next, b, a)[0]
         if back < 1e-4 * max(1.0, speed):
-            raise Mistake(
-                f"{context}: a and b are swapped: a is the control point leaving q "
+            raise Mistake(_(
+                "{context}: a and b are swapped: a is the control point leaving q "
                 "(used by the segment after q), b the one arriving at q"
-            )
+            ).format(context=context))
         shoemake = _controls_shoemake(_K0, _K1, _K2, d_prev, d_next)
         if all(_close_up_to_sign(x, y) for x, y in zip((a, b), shoemake, strict=True)):
-            raise Mistake(
-                f"{context}: these are Shoemake's points for equal intervals; with "
-                f"intervals {d_prev:g} and {d_next:g} the velocity jumps at q by "
-                f"{jump:.3g} rad per unit time: scale the logarithms by the ratio of "
+            raise Mistake(_(
+                "{context}: these are Shoemake's points for equal intervals; with "
+                "intervals {d_prev:g} and {d_next:g} the velocity jumps at q by "
+                "{jump:.3g} rad per unit time: scale the logarithms by the ratio of "
                 "the intervals"
-            )
-        raise Mistake(
-            f"{context}: squad's angular velocity jumps at q by {jump:.3g} rad per unit "
-            f"time (it is {speed:.3g} just before q): the tangent leaving q, "
+            ).format(context=context, d_prev=d_prev, d_next=d_next, jump=jump))
+        raise Mistake(_(
+            "{context}: squad's angular velocity jumps at q by {jump:.3g} rad per unit "
+            "time (it is {speed:.3g} just before q): the tangent leaving q, "
             "(log(q^-1 q_next) + 2 log(q^-1 a)) / d_next, must equal the tangent "
             "arriving, (log(q_prev^-1 q) - 2 log(q^-1 b)) / d_prev"
-        )
+        ).format(context=context, jump=jump, speed=speed))
