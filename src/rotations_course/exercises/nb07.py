@@ -7,21 +7,22 @@ import numpy as np
 from rotations import wrap_angle as _wrap
 from rotations.quaternion import Quaternion
 
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close
 
 NOTEBOOK = "07-animation-demo"
 
 # Printed by hint("07-..."): a nudge, never the answer.
 HINTS = {
-    "07-chain-fk": "keep two running values, the world rotation W (start: "
-                   "Quaternion.identity()) and the position x (start: the origin); for "
-                   "each bone, first update W (on which side does local[k] go?), then "
-                   "move x by the bone turned by the new W.",
-    "07-unwrap": "wrap the difference a1 - a0 into [-pi, pi) first (np.mod helps), "
-                 "then move from a0 by t times the wrapped difference.",
-    "07-max-angular-speed": "for unit quaternions |q . r| = cos(theta / 2), theta the 3-D "
-                            "angle; np.sum(a[:-1] * a[1:], axis=1) gives every dot "
-                            "product at once and np.diff(t) every time step.",
+    "07-chain-fk": N_("keep two running values, the world rotation W (start: "
+                      "Quaternion.identity()) and the position x (start: the origin); for "
+                      "each bone, first update W (on which side does local[k] go?), then "
+                      "move x by the bone turned by the new W."),
+    "07-unwrap": N_("wrap the difference a1 - a0 into [-pi, pi) first (np.mod helps), "
+                    "then move from a0 by t times the wrapped difference."),
+    "07-max-angular-speed": N_("for unit quaternions |q . r| = cos(theta / 2), theta the 3-D "
+                               "angle; np.sum(a[:-1] * a[1:], axis=1) gives every dot "
+                               "product at once and np.diff(t) every time step."),
 }
 
 
@@ -76,9 +77,9 @@ def _chain_cases():
     q2 = Quaternion.from_axis_angle([0.0, 1.0, -1.0], 1.1)
     q3 = Quaternion.from_axis_angle([3.0, -1.0, 2.0], -0.4)
     return [
-        ("a quarter turn about z, then a quarter turn about x", [qz, qx],
+        (N_("a quarter turn about z, then a quarter turn about x"), [qz, qx],
          [[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]),
-        ("three random rotations", [q1, q2, q3],
+        (N_("three random rotations"), [q1, q2, q3],
          [[0.0, 0.0, -0.3], [0.0, 0.0, -0.27], [0.0, 0.0, -0.09]]),
     ]
 
@@ -86,7 +87,7 @@ def _chain_cases():
 @exercise(
     "07-chain-fk",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write chain_positions(local, offsets) for a chain of joints 0, 1, ..., n "
         "(n = len(local) = len(offsets)), joint k the parent of joint k + 1: joint 0 "
         "at the origin, W_k = W_{k-1} * local[k] (W_{-1} = 1), "
@@ -103,28 +104,28 @@ def _chain_cases():
 )
 def _check_chain(answer):
     for what, local, offsets in _chain_cases():
-        got = call(answer, local, [np.array(o) for o in offsets],
-                   what=f"chain_positions on {what}")
+        context = _("chain_positions on {what}").format(what=_(what))
+        got = call(answer, local, [np.array(o) for o in offsets], what=context)
         expected = _chain_positions(local, offsets)
-        context = f"chain_positions on {what}"
         try:
             g = np.asarray(got, dtype=float)
         except (TypeError, ValueError):
-            raise Mistake(f"{context} should return an array of positions, got "
-                          f"{describe_value(got)}") from None
+            raise Mistake(_("{context} should return an array of positions, got "
+                            "{got}").format(context=context, got=describe_value(got))) \
+                from None
         if g.shape == expected.shape:
             if np.allclose(g, _chain_wrong_order(local, offsets), atol=1e-9):
-                raise Mistake(
-                    f"{context}: you multiplied the rotations in the wrong order "
+                raise Mistake(_(
+                    "{context}: you multiplied the rotations in the wrong order "
                     "(local * parent); the world rotation is W_parent * local, "
                     "the local rotation acting first, in the parent's frame"
-                )
+                ).format(context=context))
             if np.allclose(g, _chain_local_only(local, offsets), atol=1e-9):
-                raise Mistake(
-                    f"{context}: each bone was turned by its own local rotation only; "
+                raise Mistake(_(
+                    "{context}: each bone was turned by its own local rotation only; "
                     "it must be turned by the accumulated rotation of its parent "
-                    "chain, W_k = W_{k-1} * local[k]"
-                )
+                    "chain, W_k = W_{{k-1}} * local[k]"
+                ).format(context=context))
         expect_close(g, expected, context)
 
 
@@ -150,7 +151,7 @@ def _lerp_angle_abs(a0, a1, t):
 @exercise(
     "07-unwrap",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write lerp_angle(a0, a1, t) interpolating an angle (radians) from a0 to a1 "
         "the short way round, for t a number or an array."
     ),
@@ -166,18 +167,18 @@ def _check_unwrap(answer):
     cases = [(170.0, -170.0), (-170.0, 170.0), (30.0, 80.0), (100.0, -20.0), (-45.0, 200.0)]
     for d0, d1 in cases:
         a0, a1 = np.deg2rad(d0), np.deg2rad(d1)
-        context = f"lerp_angle({d0:.1f}°, {d1:.1f}°, t) (in radians)"
+        context = _("lerp_angle({d0:.1f}°, {d1:.1f}°, t) (in radians)").format(d0=d0, d1=d1)
         got = call(answer, a0, a1, t, what=context)
         try:
             g = np.asarray(got, dtype=float)
         except (TypeError, ValueError):
-            raise Mistake(f"{context} should return numbers, got {describe_value(got)}") \
-                from None
+            raise Mistake(_("{context} should return numbers, got {got}").format(
+                context=context, got=describe_value(got))) from None
         if g.shape != t.shape:
-            raise Mistake(
-                f"{context} with t an array of shape {t.shape} should return the same "
-                f"shape, got shape {g.shape}"
-            )
+            raise Mistake(_(
+                "{context} with t an array of shape {shape} should return the same "
+                "shape, got shape {got}"
+            ).format(context=context, shape=t.shape, got=g.shape))
         expected = _lerp_angle(a0, a1, t)
         off = np.abs(_wrap(g - expected))
         if np.all(off < 1e-9):
@@ -186,21 +187,21 @@ def _check_unwrap(answer):
         turn = abs(float(g[-1] - g[0]))
         short = abs(float(_wrap(a1 - a0)))
         if turn > np.pi + 1e-9:
-            raise Mistake(
-                f"from {d0:.1f}° to {d1:.1f}° your angle turns {_deg(turn)}, the long way "
-                f"round (at t = 0.5 it is {_deg(mid)}, expected "
-                f"{_deg(expected[2])}): take the difference a1 - a0 wrapped into "
+            raise Mistake(_(
+                "from {d0:.1f}° to {d1:.1f}° your angle turns {turn}, the long way "
+                "round (at t = 0.5 it is {mid}, expected "
+                "{expected}): take the difference a1 - a0 wrapped into "
                 "[-180°, 180°) before interpolating"
-            )
+            ).format(d0=d0, d1=d1, turn=_deg(turn), mid=_deg(mid), expected=_deg(expected[2])))
         if abs(turn - short) < 1e-9:
-            raise Mistake(
-                f"from {d0:.1f}° to {d1:.1f}° your angle turns by the right amount but "
-                f"in the wrong direction (at t = 0.5: {_deg(mid)}, expected "
-                f"{_deg(expected[2])}): keep the sign of the wrapped difference"
-            )
-        raise Mistake(
-            f"{context} at t = 0.5: expected {_deg(expected[2])} (up to 360°), got {_deg(mid)}"
-        )
+            raise Mistake(_(
+                "from {d0:.1f}° to {d1:.1f}° your angle turns by the right amount but "
+                "in the wrong direction (at t = 0.5: {mid}, expected "
+                "{expected}): keep the sign of the wrapped difference"
+            ).format(d0=d0, d1=d1, mid=_deg(mid), expected=_deg(expected[2])))
+        raise Mistake(_(
+            "{context} at t = 0.5: expected {expected} (up to 360°), got {mid}"
+        ).format(context=context, expected=_deg(expected[2]), mid=_deg(mid)))
 
 
 # ----------------------------------------------------------------------
@@ -244,15 +245,15 @@ def _speed_cases():
     angle = np.deg2rad([0.0, 10.0, 40.0, 45.0, 60.0, 70.0])
     q2 = Quaternion.from_axis_angle([0.0, 0.0, 1.0], angle)
     return [
-        ("a 120° turn in 21 samples, whose sign flips half way", q1, t1),
-        ("an uneven turn about z sampled at t = 0, 0.1, 0.25, 0.3, 0.6, 1", q2, t2),
+        (N_("a 120° turn in 21 samples, whose sign flips half way"), q1, t1),
+        (N_("an uneven turn about z sampled at t = 0, 0.1, 0.25, 0.3, 0.6, 1"), q2, t2),
     ]
 
 
 @exercise(
     "07-max-angular-speed",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write max_angular_speed(q, t): max over n of angle(q[n], q[n+1]) / "
         "(t[n+1] - t[n]), the 3-D angle between successive samples of a batch "
         "Quaternion divided by each one's own time step (the times may be uneven), "
@@ -267,32 +268,33 @@ def _speed_cases():
 )
 def _check_speed(answer):
     for what, q, t in _speed_cases():
-        context = f"max_angular_speed on {what}"
+        context = _("max_angular_speed on {what}").format(what=_(what))
         got = call(answer, q, t, what=context)
         expected = _max_angular_speed(q, t)
         try:
             g = float(np.asarray(got, dtype=float))
         except (TypeError, ValueError):
-            raise Mistake(f"{context} should return one number, got {describe_value(got)}") \
-                from None
+            raise Mistake(_("{context} should return one number, got {got}").format(
+                context=context, got=describe_value(got))) from None
         if abs(g - expected) < 1e-6:
             continue
-        shown = (f"{context}: expected {np.rad2deg(expected):.2f}°/unit t, "
-                 f"got {np.rad2deg(g):.2f}°/unit t")
+        shown = _("{context}: expected {expected:.2f}°/unit t, "
+                  "got {got:.2f}°/unit t").format(
+            context=context, expected=np.rad2deg(expected), got=np.rad2deg(g))
         if abs(g - expected / 2) < 1e-6:
-            raise Mistake(
-                f"{shown}: half the right value; arccos(q·r) is the angle in 4-D, "
+            raise Mistake(_(
+                "{shown}: half the right value; arccos(q·r) is the angle in 4-D, "
                 "half the 3-D rotation angle (multiply by 2)"
-            )
+            ).format(shown=shown))
         if abs(g - _speed_no_abs(q, t)) < 1e-6 and g > expected:
-            raise Mistake(
-                f"{shown}: where the samples change sign q·r < 0 and you measured the "
+            raise Mistake(_(
+                "{shown}: where the samples change sign q·r < 0 and you measured the "
                 "long way round; q and -q are the same orientation, use |q·r|"
-            )
+            ).format(shown=shown))
         dt = np.diff(t)
         if abs(g - _speed_no_dt(q, t)) < 1e-6:
-            raise Mistake(
-                f"{shown}: that is the largest angle between samples; divide each "
-                f"angle by its time step (here from {dt.min():.3g} to {dt.max():.3g})"
-            )
+            raise Mistake(_(
+                "{shown}: that is the largest angle between samples; divide each "
+                "angle by its time step (here from {low:.3g} to {high:.3g})"
+            ).format(shown=shown, low=dt.min(), high=dt.max()))
         raise Mistake(shown)

@@ -10,6 +10,7 @@ import numpy as np
 from rotations.quaternion import Quaternion
 
 from .. import sphere
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise, expect_close, require_quaternion
 
 NOTEBOOK = "10-seeing-the-sphere"
@@ -26,18 +27,19 @@ def _quiet():
 def _point(got, context):
     """The learner's projected point as an array (3,), or a Mistake."""
     if isinstance(got, Quaternion):
-        raise Mistake(
-            f"{context} should be a point of 3-D space, an array of 3 numbers "
-            f"(x, y, z), not a Quaternion ({got})"
-        )
+        raise Mistake(_(
+            "{context} should be a point of 3-D space, an array of 3 numbers "
+            "(x, y, z), not a Quaternion ({got})"
+        ).format(context=context, got=got))
     try:
         p = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
-        raise Mistake(f"{context} should be an array of 3 numbers, got "
-                      f"{describe_value(got)}") from None
+        raise Mistake(_("{context} should be an array of 3 numbers, got {got}").format(
+            context=context, got=describe_value(got))) from None
     if p.shape != (3,):
-        raise Mistake(f"{context} should be an array of 3 numbers (x, y, z), got "
-                      f"shape {p.shape} ({describe_value(got)})")
+        raise Mistake(_("{context} should be an array of 3 numbers (x, y, z), got "
+                        "shape {shape} ({got})").format(
+            context=context, shape=p.shape, got=describe_value(got)))
     return p
 
 
@@ -47,10 +49,10 @@ def _point(got, context):
 _GENERIC = Quaternion.from_axis_angle([1.0, -2.0, 2.0], 1.3)
 _BACK = Quaternion.from_axis_angle([2.0, 1.0, -1.0], 4.4)  # w < 0
 _PROJECT_CASES = (
-    (_GENERIC, "a turn of 74.5° (w > 0)"),
-    (_BACK, "a turn of 252.1° (w < 0)"),
-    (Quaternion(0.0, 0.0, 0.0, 1.0), "the half turn k"),
-    (Quaternion(1.0, 0.0, 0.0, 0.0), "the identity"),
+    (_GENERIC, N_("a turn of 74.5° (w > 0)")),
+    (_BACK, N_("a turn of 252.1° (w < 0)")),
+    (Quaternion(0.0, 0.0, 0.0, 1.0), N_("the half turn k")),
+    (Quaternion(1.0, 0.0, 0.0, 0.0), N_("the identity")),
 )
 
 
@@ -61,7 +63,7 @@ def _project_solution(q):
 @exercise(
     "10-project",
     notebook=NOTEBOOK,
-    prompt="Write my_project(q): the point v / (1 + w) of the projection from -1.",
+    prompt=N_("Write my_project(q): the point v / (1 + w) of the projection from -1."),
     solution=_project_solution,
     mistakes=[
         (lambda q: q.vector / (1 - q.w), "from +1"),
@@ -72,7 +74,7 @@ def _project_solution(q):
 )
 def _project_check(answer):
     for q, note in _PROJECT_CASES:
-        context = f"my_project({q}) ({note})"
+        context = f"my_project({q}) ({_(note)})"
         with _quiet():
             got = _point(call(answer, q, what=context), context)
         expected = sphere.project(q)
@@ -80,21 +82,22 @@ def _project_check(answer):
             continue
         v, w = q.vector, q.w
         if w < 0 and np.allclose(got, v / (1 - w), atol=1e-9):
-            raise Mistake(
-                f"{context}: expected {describe_value(expected)}, got "
-                f"{describe_value(got)}; here w < 0: divide by 1 + w, not 1 + |w|"
-            )
+            raise Mistake(_(
+                "{context}: expected {expected}, got "
+                "{got}; here w < 0: divide by 1 + w, not 1 + |w|"
+            ).format(context=context, expected=describe_value(expected),
+                     got=describe_value(got)))
         if w < 1 and np.allclose(got, v / (1 - w), atol=1e-9):
-            raise Mistake(
-                f"{context}: you projected from +1, v / (1 - w); the course "
-                f"projects from -1, so that the identity goes to the centre: "
-                f"v / (1 + w) (expected {describe_value(expected)})"
-            )
+            raise Mistake(_(
+                "{context}: you projected from +1, v / (1 - w); the course "
+                "projects from -1, so that the identity goes to the centre: "
+                "v / (1 + w) (expected {expected})"
+            ).format(context=context, expected=describe_value(expected)))
         if np.allclose(got, v, atol=1e-9):
-            raise Mistake(
-                f"{context}: that is the vector part v itself; divide the vector "
-                f"part by 1 + w (expected {describe_value(expected)})"
-            )
+            raise Mistake(_(
+                "{context}: that is the vector part v itself; divide the vector "
+                "part by 1 + w (expected {expected})"
+            ).format(context=context, expected=describe_value(expected)))
         expect_close(got, expected, context)
 
 
@@ -102,9 +105,9 @@ def _project_check(answer):
 # 10-unproject: its inverse
 # ----------------------------------------------------------------------
 _UNPROJECT_CASES = (
-    (np.array([0.0, 0.0, 0.0]), "the centre"),
-    (np.array([0.3, -0.4, 0.5]), "inside the unit sphere"),
-    (np.array([1.5, 2.0, -1.0]), "outside the unit sphere"),
+    (np.array([0.0, 0.0, 0.0]), N_("the centre")),
+    (np.array([0.3, -0.4, 0.5]), N_("inside the unit sphere")),
+    (np.array([1.5, 2.0, -1.0]), N_("outside the unit sphere")),
 )
 
 
@@ -116,7 +119,7 @@ def _unproject_solution(p):
 @exercise(
     "10-unproject",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write my_unproject(p): the unit quaternion whose projection from -1 "
         "is the point p."
     ),
@@ -133,7 +136,7 @@ def _unproject_solution(p):
 )
 def _unproject_check(answer):
     for p, note in _UNPROJECT_CASES:
-        context = f"my_unproject({describe_value(p)}) ({note})"
+        context = f"my_unproject({describe_value(p)}) ({_(note)})"
         with _quiet():
             got = require_quaternion(call(answer, p.copy(), what=context), context)
         expected = sphere.unproject(p)
@@ -141,24 +144,25 @@ def _unproject_check(answer):
             continue
         norm = float(got.norm())
         if not p.any() and got.allclose(-expected, atol=1e-9):
-            raise Mistake(
-                f"{context}: the centre should be 1, the identity, got {got}; "
+            raise Mistake(_(
+                "{context}: the centre should be 1, the identity, got {got}; "
                 "the real part is (1 - |p|²) / (1 + |p|²)"
-            )
+            ).format(context=context, got=got))
         if got.allclose(Quaternion(1.0, *p).normalized(), atol=1e-9):
-            raise Mistake(
-                f"{context}: normalising 1 + p inverts the central projection "
-                f"v / w, not the projection from -1 (expected {expected}, got {got})"
-            )
+            raise Mistake(_(
+                "{context}: normalising 1 + p inverts the central projection "
+                "v / w, not the projection from -1 (expected {expected}, got {got})"
+            ).format(context=context, expected=expected, got=got))
         if abs(norm - 1) > 1e-6:
-            raise Mistake(
-                f"{context}: got {got}, of norm {norm:.4f}, not a point of S³; "
+            raise Mistake(_(
+                "{context}: got {got}, of norm {norm:.4f}, not a point of S³; "
                 "the vector part is 2 p / (1 + |p|²)"
-            )
-        raise Mistake(
-            f"{context}: expected {expected}, got {got}, whose projection is "
-            f"{describe_value(sphere.project(got))}, not p"
-        )
+            ).format(context=context, got=got, norm=norm))
+        raise Mistake(_(
+            "{context}: expected {expected}, got {got}, whose projection is "
+            "{projection}, not p"
+        ).format(context=context, expected=expected, got=got,
+                 projection=describe_value(sphere.project(got))))
 
 
 # ----------------------------------------------------------------------
@@ -176,7 +180,7 @@ def _fibre_solution(a, b, t):
 @exercise(
     "10-fibre",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write fibre_point(a, b, t): for every t a unit quaternion turning the "
         "unit vector a to b, running round the whole fibre as t varies."
     ),
@@ -193,33 +197,33 @@ def _fibre_solution(a, b, t):
 def _fibre_check(answer):
     got_all = []
     for t in _FIBRE_TIMES:
-        context = (f"fibre_point(a, b, {t:g}) with a = {describe_value(_A)}, "
-                   f"b = {describe_value(_B)}")
+        context = _("fibre_point(a, b, {t:g}) with a = {a}, b = {b}").format(
+            t=t, a=describe_value(_A), b=describe_value(_B))
         with _quiet():
             got = require_quaternion(call(answer, _A.copy(), _B.copy(), t,
                                           what=context), context)
         norm = float(got.norm())
         if abs(norm - 1) > 1e-9:
-            raise Mistake(f"{context}: got {got}, of norm {norm:.6g}: a rotation "
-                          "quaternion has norm 1")
+            raise Mistake(_("{context}: got {got}, of norm {norm:.6g}: a rotation "
+                            "quaternion has norm 1").format(context=context, got=got, norm=norm))
         image = got.rotate(_A)
         if np.allclose(image, _B, atol=1e-9):
             got_all.append(got.as_array())
             continue
         if np.allclose(got.rotate(_B), _A, atol=1e-9):
-            raise Mistake(f"{context}: {got} turns b to a, not a to b: "
-                          "that is the inverse (the conjugate)")
-        raise Mistake(
-            f"{context}: {got} turns a to {describe_value(image)}, not to b; "
+            raise Mistake(_("{context}: {got} turns b to a, not a to b: "
+                            "that is the inverse (the conjugate)").format(context=context, got=got))
+        raise Mistake(_(
+            "{context}: {got} turns a to {image}, not to b; "
             "the extra turn must leave a in place (e^(a t) on the right, acting "
             "first) or leave b in place (e^(b t) on the left, acting last)"
-        )
+        ).format(context=context, got=got, image=describe_value(image)))
     spread = max(np.linalg.norm(g - got_all[0]) for g in got_all)
     if spread < 1e-6:
-        raise Mistake(
+        raise Mistake(_(
             "fibre_point(a, b, t) gives the same quaternion for every t: the "
             "fibre is a whole circle of S³; follow the turn by e^(a t)"
-        )
+        ))
 
 
 # ----------------------------------------------------------------------
@@ -246,7 +250,7 @@ def _short_solution(p, s):
 @exercise(
     "10-short-way",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write takes_short_way(p, s): True if the slerp from q to r, without "
         "a sign flip, is the short way, given only their projections p and s."
     ),
@@ -268,21 +272,22 @@ def _short_check(answer):
         with _quiet():
             got = call(answer, p.copy(), s.copy(), what=context)
         if not isinstance(got, (bool, np.bool_)):
-            raise Mistake(f"{context} should be True or False, got "
-                          f"{describe_value(got)}")
+            raise Mistake(_("{context} should be True or False, got {got}").format(
+                context=context, got=describe_value(got)))
         expected = d >= 0
         if bool(got) == expected:
             continue
         if (float(p @ s) >= 0) == bool(got):
-            raise Mistake(
-                f"{context}: expected {expected}, got {bool(got)}; the dot product "
-                f"of the shadows, p·s = {float(p @ s):.3f}, is not q·r: "
+            raise Mistake(_(
+                "{context}: expected {expected}, got {got}; the dot product "
+                "of the shadows, p·s = {ps:.3f}, is not q·r: "
                 "unproject first"
-            )
+            ).format(context=context, expected=expected, got=bool(got), ps=float(p @ s)))
         if bool(got) == bool(p @ p < 1 and s @ s < 1):
-            raise Mistake(
-                f"{context}: expected {expected}, got {bool(got)}; outside the "
+            raise Mistake(_(
+                "{context}: expected {expected}, got {got}; outside the "
                 "unit ball w < 0, but two points with w < 0 can be close: "
                 "whether both lie in the unit ball does not decide; q·r does"
-            )
-        raise Mistake(f"{context}: expected {expected}, got {bool(got)}")
+            ).format(context=context, expected=expected, got=bool(got)))
+        raise Mistake(_("{context}: expected {expected}, got {got}").format(
+            context=context, expected=expected, got=bool(got)))
