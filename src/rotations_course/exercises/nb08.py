@@ -8,6 +8,7 @@ import numpy as np
 
 from rotations.quaternion import Quaternion
 
+from ..i18n import N_, _
 from ..opcount import OpCount, count_ops
 from . import Mistake, call, describe_value, exercise
 
@@ -35,16 +36,17 @@ def _as_pair(answer):
     ):
         return int(answer[0]), int(answer[1])
     raise Mistake(
-        "give a pair of integers (multiplications, additions), e.g. (16, 12), "
-        f"or the OpCount that count_ops returns; got {describe_value(answer)}"
+        _("give a pair of integers (multiplications, additions), e.g. (16, 12), "
+          "or the OpCount that count_ops returns; got {got}").format(
+            got=describe_value(answer))
     )
 
 
 @exercise(
     "08-z-product-count",
     notebook=NOTEBOOK,
-    prompt="Count by hand: how many multiplications and additions does the product of "
-    "two rotations about z, (w1 + z1 k)(w2 + z2 k), cost? Answer (mul, add).",
+    prompt=N_("Count by hand: how many multiplications and additions does the product of "
+              "two rotations about z, (w1 + z1 k)(w2 + z2 k), cost? Answer (mul, add)."),
     solution=(4, 2),
     mistakes=[
         ((16, 12), "general product"),
@@ -60,24 +62,24 @@ def _z_product(answer):
     if got == expected:
         return
     if got == (16, 12):
-        raise Mistake(
+        raise Mistake(_(
             "(16, 12) is the cost of a general product; here x = y = 0 in both "
             "factors, so most of the sixteen terms vanish: count the terms left"
-        )
+        ))
     if got == expected[::-1]:
         raise Mistake(
-            f"you swapped the two numbers: the answer is (multiplications, additions), "
-            f"got {got}"
+            _("you swapped the two numbers: the answer is (multiplications, additions), "
+              "got {got}").format(got=got)
         )
     if got[0] == expected[0] and got[1] == 2 * expected[1]:
         raise Mistake(
-            f"the multiplications are right ({got[0]}), but a sum of two terms takes "
-            "one addition, not two"
+            _("the multiplications are right ({mul}), but a sum of two terms takes "
+              "one addition, not two").format(mul=got[0])
         )
     raise Mistake(
-        f"expected {expected[0]} multiplications and {expected[1]} additions, got {got}: "
-        "write (w1 + z1 k)(w2 + z2 k) out with k k = -1 and count the products and "
-        "sums that are left"
+        _("expected {mul} multiplications and {add} additions, got {got}: "
+          "write (w1 + z1 k)(w2 + z2 k) out with k k = -1 and count the products and "
+          "sums that are left").format(mul=expected[0], add=expected[1], got=got)
     )
 
 
@@ -111,8 +113,8 @@ _MEMORY_CASES = [
 @exercise(
     "08-memory",
     notebook=NOTEBOOK,
-    prompt="Write memory(n, representation, dtype) returning the bytes that n rotations "
-    "take in an array of that dtype.",
+    prompt=N_("Write memory(n, representation, dtype) returning the bytes that n rotations "
+              "take in an array of that dtype."),
     solution=_memory,
     mistakes=[
         (lambda n, r, d: n * {"matrix": 9, "quaternion": 4, "axis-angle": 4,
@@ -130,33 +132,36 @@ _MEMORY_CASES = [
 def _memory_check(answer):
     for n, rep, dtype in _MEMORY_CASES:
         expected = np.empty((n, *_SHAPES[rep]), dtype=dtype).nbytes
-        got = call(answer, n, rep, dtype,
-                   what=f"memory({n}, {rep!r}, np.{np.dtype(dtype).name})")
+        shown = f"memory({n}, {rep!r}, np.{np.dtype(dtype).name})"
+        got = call(answer, n, rep, dtype, what=shown)
         if isinstance(got, (bool, np.bool_)) or not isinstance(got, (numbers.Integral,
                                                                       numbers.Real)):
-            raise Mistake(f"memory({n}, {rep!r}, ...) should be a number of bytes, "
-                          f"got {describe_value(got)}")
+            raise Mistake(_("{call} should be a number of bytes, got {got}").format(
+                call=f"memory({n}, {rep!r}, ...)", got=describe_value(got)))
         if got == expected:
             continue
-        context = f"memory({n}, {rep!r}, np.{np.dtype(dtype).name}): expected " \
-                  f"{expected} bytes, got {describe_value(got)}"
+        context = _("{call}: expected {expected} bytes, got {got}").format(
+            call=shown, expected=expected, got=describe_value(got))
         size = np.dtype(dtype).itemsize
         if got * size == expected:
-            raise Mistake(f"{context}: that is the count of numbers, not bytes; "
-                          f"multiply by the size of one number (np.dtype(dtype).itemsize)")
+            raise Mistake(_("{context}: that is the count of numbers, not bytes; "
+                            "multiply by the size of one number (np.dtype(dtype).itemsize)"
+                            ).format(context=context))
         if size == 4 and got == 2 * expected:
-            raise Mistake(f"{context}: a float32 number takes 4 bytes, not 8 "
-                          f"(use np.dtype(dtype).itemsize)")
+            raise Mistake(_("{context}: a float32 number takes 4 bytes, not 8 "
+                            "(use np.dtype(dtype).itemsize)").format(context=context))
         per = got / (n * size)
         if rep == "matrix" and per == 16:
-            raise Mistake(f"{context}: a rotation matrix is 3x3, 9 numbers (a 4x4 "
-                          f"homogeneous matrix also holds a translation)")
+            raise Mistake(_("{context}: a rotation matrix is 3x3, 9 numbers (a 4x4 "
+                            "homogeneous matrix also holds a translation)"
+                            ).format(context=context))
         if rep == "axis-angle" and per == 3:
-            raise Mistake(f"{context}: axis-angle stores the unit axis (3 numbers) and "
-                          f"the angle (1); 3 numbers is the rotation vector angle * axis")
+            raise Mistake(_("{context}: axis-angle stores the unit axis (3 numbers) and "
+                            "the angle (1); 3 numbers is the rotation vector angle * axis"
+                            ).format(context=context))
         if rep == "rotation vector" and per == 4:
-            raise Mistake(f"{context}: a rotation vector stores only angle * axis, "
-                          f"3 numbers")
+            raise Mistake(_("{context}: a rotation vector stores only angle * axis, "
+                            "3 numbers").format(context=context))
         raise Mistake(context)
 
 
@@ -183,8 +188,8 @@ def _ceil_ratio(convert, direct, matrix):
 @exercise(
     "08-break-even",
     notebook=NOTEBOOK,
-    prompt="Write break_even(convert, direct, matrix): the smallest number of vectors N "
-    "for which converting once and applying the matrix is strictly cheaper.",
+    prompt=N_("Write break_even(convert, direct, matrix): the smallest number of vectors N "
+              "for which converting once and applying the matrix is strictly cheaper."),
     solution=_break_even,
     mistakes=[
         (_ceil_ratio, "a tie"),
@@ -199,20 +204,25 @@ def _break_even_check(answer):
         shown = f"break_even({convert}, {direct}, {matrix})"
         got = call(answer, convert, direct, matrix, what=shown)
         if isinstance(got, bool) or not isinstance(got, numbers.Integral):
-            raise Mistake(f"{shown} should be an integer number of vectors, "
-                          f"got {describe_value(got)}")
+            raise Mistake(_("{call} should be an integer number of vectors, got {got}"
+                            ).format(call=shown, got=describe_value(got)))
         got = int(got)
         if got == expected:
             continue
-        head = f"{shown}: expected {expected}, got {got}"
+        head = _("{call}: expected {expected}, got {got}").format(
+            call=shown, expected=expected, got=got)
         if got < 1:
-            raise Mistake(f"{head}: a number of vectors is at least 1")
+            raise Mistake(_("{head}: a number of vectors is at least 1").format(head=head))
         conv, dir_ = convert + got * matrix, got * direct
-        costs = (f"at N = {got} converting costs {convert} + {got} x {matrix} = {conv} "
-                 f"operations and the direct formula {got} x {direct} = {dir_}")
+        costs = _("at N = {n} converting costs {convert} + {n} x {matrix} = {total} "
+                  "operations and the direct formula {n} x {direct} = {direct_total}").format(
+            n=got, convert=convert, matrix=matrix, total=conv, direct=direct,
+            direct_total=dir_)
         if conv == dir_:
-            raise Mistake(f"{head}: {costs}, a tie: converting is not yet strictly cheaper")
+            raise Mistake(_("{head}: {costs}, a tie: converting is not yet strictly cheaper"
+                            ).format(head=head, costs=costs))
         if conv > dir_:
-            raise Mistake(f"{head}: {costs}, so converting still costs more")
-        raise Mistake(f"{head}: converting is already cheaper at N = {expected} "
-                      f"(the smallest such N is asked)")
+            raise Mistake(_("{head}: {costs}, so converting still costs more").format(
+                head=head, costs=costs))
+        raise Mistake(_("{head}: converting is already cheaper at N = {expected} "
+                        "(the smallest such N is asked)").format(head=head, expected=expected))
