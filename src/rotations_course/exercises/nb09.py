@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import warnings
+from collections.abc import Mapping
 from contextlib import contextmanager
 
 import numpy as np
@@ -19,6 +20,7 @@ from rotations.matrices import rot_x, rot_y, rot_z
 from rotations.quaternion import Quaternion
 from rotations.quaternion import same_rotation as _same_rotation
 
+from ..i18n import N_, _
 from . import Mistake, call, describe_value, exercise
 
 NOTEBOOK = "09-why-quaternions"
@@ -36,6 +38,25 @@ def _deg(a):
     return float(np.rad2deg(a))
 
 
+class _Texts(Mapping):
+    """A read-only mapping whose values are marked texts, shown in the current language."""
+
+    def __init__(self, texts):
+        self._texts = dict(texts)
+
+    def __getitem__(self, key):
+        return _(self._texts[key])
+
+    def __iter__(self):
+        return iter(self._texts)
+
+    def __len__(self):
+        return len(self._texts)
+
+    def __repr__(self):
+        return repr(dict(self))
+
+
 # ----------------------------------------------------------------------
 # 09-choose: the representation for the task
 # ----------------------------------------------------------------------
@@ -51,19 +72,29 @@ _ALIASES = {
     "rotvec": "rotation vector",
     "quaternions": "quaternion",
     "unit quaternion": "quaternion",
+    # the French names, for the French edition
+    "angles d'euler": "euler angles",
+    "angles d’euler": "euler angles",
+    "matrice": "matrix",
+    "matrice de rotation": "matrix",
+    "axe-angle": "axis-angle",
+    "axe angle": "axis-angle",
+    "vecteur de rotation": "rotation vector",
+    "quaternion unitaire": "quaternion",
 }
 
 #: The tasks of exercise 09-choose: key -> what the task is.
-TASKS = {
-    "mesh": "turn the 100 000 vertices of a mesh by one rotation",
-    "gyro": "accumulate 1 000 small gyroscope turns per second, repairing "
-            "the rounding drift cheaply",
-    "keyframes": "go from one key orientation to the next at a constant "
-                 "angular speed",
-    "pilot": "let a pilot type a heading, a pitch and a bank angle",
-    "storage": "store each rotation in 3 numbers, with no equation between "
-               "them and no gimbal lock",
-}
+#: (Its values are shown in the current language.)
+TASKS = _Texts({
+    "mesh": N_("turn the 100 000 vertices of a mesh by one rotation"),
+    "gyro": N_("accumulate 1 000 small gyroscope turns per second, repairing "
+               "the rounding drift cheaply"),
+    "keyframes": N_("go from one key orientation to the next at a constant "
+                    "angular speed"),
+    "pilot": N_("let a pilot type a heading, a pitch and a bank angle"),
+    "storage": N_("store each rotation in 3 numbers, with no equation between "
+                  "them and no gimbal lock"),
+})
 
 _CHOICE = {
     "mesh": "matrix",
@@ -75,61 +106,62 @@ _CHOICE = {
 
 #: Why a wrong choice is wrong: (task, wrong answer) -> the reason.
 _WHY = {
-    ("mesh", "quaternion"): (
+    ("mesh", "quaternion"): N_(
         "q v q* costs 30 operations per vector and R v 15: convert the quaternion "
         "to a matrix once (26 operations), then apply the matrix (notebook 08)"
     ),
-    ("mesh", "euler angles"): (
+    ("mesh", "euler angles"): N_(
         "three angles must be turned into a matrix anyway (6 sines and cosines); "
         "keep the matrix and apply it, 15 operations per vector"
     ),
-    ("gyro", "matrix"): (
+    ("gyro", "matrix"): N_(
         "composing matrices costs 45 operations against 28 for quaternions, and "
         "re-orthonormalising 40 against 12 to renormalise a quaternion (notebook 08)"
     ),
-    ("gyro", "euler angles"): (
+    ("gyro", "euler angles"): N_(
         "Euler angles have no composition formula (each turn means converting "
         "there and back), and they lock at pitch ±90°"
     ),
-    ("keyframes", "euler angles"): (
+    ("keyframes", "euler angles"): N_(
         "interpolating the angles leaves the shortest path and turns at an uneven "
         "speed (notebooks 01 and 06)"
     ),
-    ("keyframes", "matrix"): (
+    ("keyframes", "matrix"): N_(
         "interpolating the nine entries leaves the rotations, and orthonormalising "
         "them back gives an uneven speed (notebook 02)"
     ),
-    ("pilot", "quaternion"): (
+    ("pilot", "quaternion"): N_(
         "nobody types four numbers of norm 1: a heading, a pitch and a bank are "
         "Euler angles (convert them once, then compute with quaternions)"
     ),
-    ("storage", "quaternion"): (
+    ("storage", "quaternion"): N_(
         "a quaternion stores 4 numbers tied by |q| = 1; a rotation vector "
         "angle × axis stores 3 numbers and no equation"
     ),
-    ("storage", "axis-angle"): (
+    ("storage", "axis-angle"): N_(
         "axis-angle stores 4 numbers tied by |n| = 1; a rotation vector "
         "angle × axis stores 3 numbers and no equation"
     ),
-    ("storage", "euler angles"): (
+    ("storage", "euler angles"): N_(
         "three angles are 3 numbers with no equation too, but they lock at pitch "
         "±90°; a rotation vector angle × axis has no lock"
     ),
-    ("storage", "matrix"): "a matrix stores 9 numbers tied by 6 equations (RᵀR = I)",
+    ("storage", "matrix"): N_("a matrix stores 9 numbers tied by 6 equations (RᵀR = I)"),
 }
 
 
 def _normalise_name(value):
     if not isinstance(value, str):
         raise Mistake(
-            f"each choice should be a string, one of {', '.join(REPRESENTATIONS)}; "
-            f"got {describe_value(value)}"
+            _("each choice should be a string, one of {names}; got {got}").format(
+                names=", ".join(REPRESENTATIONS), got=describe_value(value))
         )
     name = " ".join(value.strip().lower().replace("_", " ").split())
     name = _ALIASES.get(name, name)
     if name not in REPRESENTATIONS:
         raise Mistake(
-            f"unknown representation {value!r}: use one of {', '.join(REPRESENTATIONS)}"
+            _("unknown representation {value}: use one of {names}").format(
+                value=repr(value), names=", ".join(REPRESENTATIONS))
         )
     return name
 
@@ -137,7 +169,7 @@ def _normalise_name(value):
 @exercise(
     "09-choose",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Give a dict mapping each task of TASKS to the representation to use: "
         "'euler angles', 'matrix', 'axis-angle', 'rotation vector' or 'quaternion'."
     ),
@@ -154,22 +186,28 @@ def _normalise_name(value):
 def _check_choose(answer):
     if not isinstance(answer, dict):
         raise Mistake(
-            f"the answer should be a dict {{task: representation}}, got "
-            f"{describe_value(answer)} (of type {type(answer).__name__})"
+            _("the answer should be a dict {{task: representation}}, got {got} "
+              "(of type {kind})").format(got=describe_value(answer),
+                                         kind=type(answer).__name__)
         )
     for key, task in TASKS.items():
         expected = _CHOICE[key]
         if key not in answer:
-            raise Mistake(f"no choice for the task {key!r} ({task})")
+            raise Mistake(_("no choice for the task {key} ({task})").format(
+                key=repr(key), task=task))
         got = _normalise_name(answer[key])
         if got != expected:
             why = _WHY.get((key, got))
-            reason = f": {why}" if why else ""
-            raise Mistake(f"task {key!r} ({task}): not the {got} but the {expected}{reason}")
+            if why:
+                raise Mistake(_("task {key} ({task}): not the {got} but the {expected}: "
+                                "{why}").format(key=repr(key), task=task, got=got,
+                                                expected=expected, why=_(why)))
+            raise Mistake(_("task {key} ({task}): not the {got} but the {expected}").format(
+                key=repr(key), task=task, got=got, expected=expected))
     extra = sorted(set(answer) - set(TASKS), key=str)
     if extra:
-        raise Mistake(f"unknown task(s) {', '.join(map(repr, extra))}: the tasks are "
-                      + ", ".join(TASKS))
+        raise Mistake(_("unknown task(s) {extra}: the tasks are {tasks}").format(
+            extra=", ".join(map(repr, extra)), tasks=", ".join(TASKS)))
 
 
 # ----------------------------------------------------------------------
@@ -192,33 +230,33 @@ def _lock_cases():
     near = np.pi / 2 - 1e-7
     almost = np.deg2rad(89.92)
     return [
-        ("euler_to_matrix([40°, 90°, 10°], 'ZYX'), pitch 90°", _zyx(40, 90, 10), True,
-         "at the lock the matrix is an ordinary rotation (RᵀR = I, det 1): the lock "
-         "is in the angles; for ZYX, R[2, 0] = −sin(pitch)"),
-        ("euler_to_matrix([−30°, −90°, 50°], 'ZYX'), pitch −90°", _zyx(-30, -90, 50),
-         True, "the lock is at pitch +90° and at −90° (R[2, 0] = +1)"),
-        ("rot_z(0.3) @ rot_y(π/2 − 1e-7) @ rot_x(0.2), pitch 1e-7 rad from 90°",
+        (N_("euler_to_matrix([40°, 90°, 10°], 'ZYX'), pitch 90°"), _zyx(40, 90, 10), True,
+         N_("at the lock the matrix is an ordinary rotation (RᵀR = I, det 1): the lock "
+            "is in the angles; for ZYX, R[2, 0] = −sin(pitch)")),
+        (N_("euler_to_matrix([−30°, −90°, 50°], 'ZYX'), pitch −90°"), _zyx(-30, -90, 50),
+         True, N_("the lock is at pitch +90° and at −90° (R[2, 0] = +1)")),
+        (N_("rot_z(0.3) @ rot_y(π/2 − 1e-7) @ rot_x(0.2), pitch 1e-7 rad from 90°"),
          rot_z(0.3) @ rot_y(near) @ rot_x(0.2), True,
-         "here R[2, 0] = −0.999999999999995, not exactly −1: compare with a "
-         "tolerance, never with =="),
-        ("euler_to_matrix([10°, 89.92°, 0°], 'ZYX'), pitch 0.0014 rad from 90°",
+         N_("here R[2, 0] = −0.999999999999995, not exactly −1: compare with a "
+            "tolerance, never with ==")),
+        (N_("euler_to_matrix([10°, 89.92°, 0°], 'ZYX'), pitch 0.0014 rad from 90°"),
          euler_to_matrix([np.deg2rad(10), almost, 0.0], "ZYX"), False,
-         "near the lock |R[2, 0]| = cos δ ≈ 1 − δ²/2, so a tolerance of 1e-6 on "
-         "R[2, 0] accepts δ up to 0.0014 rad: test |cos(pitch)| = "
-         "hypot(R[0, 0], R[1, 0]) < 1e-6 instead"),
-        ("rot_x(0.7) @ rot_y(π/2), ZYX pitch 49.9°", rot_x(0.7) @ rot_y(np.pi / 2),
-         False, "R[0, 2] = 1 here, but for ZYX the pitch is in R[2, 0] "
-         "(R[0, 2] is sin(pitch) of the sequence XYZ)"),
-        ("euler_to_matrix([50°, −35°, 60°], 'ZYX'), pitch −35°", _zyx(50, -35, 60),
+         N_("near the lock |R[2, 0]| = cos δ ≈ 1 − δ²/2, so a tolerance of 1e-6 on "
+            "R[2, 0] accepts δ up to 0.0014 rad: test |cos(pitch)| = "
+            "hypot(R[0, 0], R[1, 0]) < 1e-6 instead")),
+        (N_("rot_x(0.7) @ rot_y(π/2), ZYX pitch 49.9°"), rot_x(0.7) @ rot_y(np.pi / 2),
+         False, N_("R[0, 2] = 1 here, but for ZYX the pitch is in R[2, 0] "
+                   "(R[0, 2] is sin(pitch) of the sequence XYZ)")),
+        (N_("euler_to_matrix([50°, −35°, 60°], 'ZYX'), pitch −35°"), _zyx(50, -35, 60),
          False, None),
-        ("the identity, pitch 0°", np.eye(3), False, None),
+        (N_("the identity, pitch 0°"), np.eye(3), False, None),
     ]
 
 
 @exercise(
     "09-detect-lock",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write is_locked(R): True when the ZYX pitch of the rotation matrix R is "
         "within 1e-6 rad of ±90°."
     ),
@@ -234,14 +272,18 @@ def _lock_cases():
 )
 def _check_lock(answer):
     for where, R, expected, hint in _lock_cases():
-        context = f"is_locked({where})"
+        context = f"is_locked({_(where)})"
         with _quiet():
             got = call(answer, R.copy(), what=context)
         if not isinstance(got, (bool, np.bool_)):
-            raise Mistake(f"{context} should be True or False, got {describe_value(got)}")
+            raise Mistake(_("{context} should be True or False, got {got}").format(
+                context=context, got=describe_value(got)))
         if bool(got) != expected:
-            tip = f": {hint}" if hint else ""
-            raise Mistake(f"{context}: expected {expected}, got {bool(got)}{tip}")
+            if hint:
+                raise Mistake(_("{context}: expected {expected}, got {got}: {hint}").format(
+                    context=context, expected=expected, got=bool(got), hint=_(hint)))
+            raise Mistake(_("{context}: expected {expected}, got {got}").format(
+                context=context, expected=expected, got=bool(got)))
 
 
 # ----------------------------------------------------------------------
@@ -257,16 +299,16 @@ def _compose_cases():
     x90 = Quaternion.from_axis_angle([1, 0, 0], np.pi / 2)
     y90 = Quaternion.from_axis_angle([0, 1, 0], np.pi / 2)
     return [
-        ("90° about x", x90, "90° about y", y90, 1.0),
-        ("90° about x", x90, "90° about y", y90, 0.25),
-        ("120° about z", z120, "160° about z", z160, 0.25),
+        (N_("90° about x"), x90, N_("90° about y"), y90, 1.0),
+        (N_("90° about x"), x90, N_("90° about y"), y90, 0.25),
+        (N_("120° about z"), z120, N_("160° about z"), z160, 0.25),
     ]
 
 
 @exercise(
     "09-compose-then-interpolate",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write turn_at(q1, q2, t): a body at the identity turns by q1, then by q2, in "
         "one smooth turn at constant angular speed, the short way; its orientation "
         "at t in [0, 1]."
@@ -283,13 +325,14 @@ def _compose_cases():
 def _check_compose(answer):
     one = Quaternion.identity()
     for n1, q1, n2, q2, t in _compose_cases():
-        context = f"turn_at({n1}, then {n2}, t = {t})"
+        context = _("turn_at({first}, then {second}, t = {t})").format(
+            first=_(n1), second=_(n2), t=t)
         with _quiet():
             got = call(answer, q1, q2, t, what=context)
         if not isinstance(got, Quaternion):
             raise Mistake(
-                f"{context} should be a Quaternion, got {describe_value(got)} "
-                f"(of type {type(got).__name__})"
+                _("{context} should be a Quaternion, got {got} (of type {kind})").format(
+                    context=context, got=describe_value(got), kind=type(got).__name__)
             )
         total = q2 * q1
         expected = slerp(one, total, t)
@@ -297,29 +340,30 @@ def _check_compose(answer):
             continue
         if _same_rotation(got, slerp(one, q1 * q2, t)):
             raise Mistake(
-                f"{context}: wrong order: q1 * q2 turns by q2 first; 'first q1, then "
-                "q2' is q2 * q1"
+                _("{context}: wrong order: q1 * q2 turns by q2 first; 'first q1, then "
+                  "q2' is q2 * q1").format(context=context)
             )
         if total.w < 0 and _same_rotation(got, slerp(one, total, t, shortest=False)):
             long_way = 360 - _deg(angular_distance(one, total))
             raise Mistake(
-                f"{context}: the long way: q2 q1 has w = {float(total.w):.4f} < 0, so the "
-                f"body turns {long_way:.1f}° instead of "
-                f"{_deg(angular_distance(one, total)):.1f}°; interpolate to −(q2 q1)"
+                _("{context}: the long way: q2 q1 has w = {w:.4f} < 0, so the body turns "
+                  "{long_way:.1f}° instead of {short_way:.1f}°; interpolate to "
+                  "−(q2 q1)").format(context=context, w=float(total.w), long_way=long_way,
+                                     short_way=_deg(angular_distance(one, total)))
             )
         if _same_rotation(got, slerp(q1, q2, t)):
             raise Mistake(
-                f"{context}: that interpolates from q1 to q2; the body starts at the "
-                "identity and ends at q2 * q1"
+                _("{context}: that interpolates from q1 to q2; the body starts at the "
+                  "identity and ends at q2 * q1").format(context=context)
             )
         if _same_rotation(got, nlerp(one, total, t)):
             raise Mistake(
-                f"{context}: that is nlerp, on the right path but not at constant "
-                "angular speed; use slerp"
+                _("{context}: that is nlerp, on the right path but not at constant "
+                  "angular speed; use slerp").format(context=context)
             )
         raise Mistake(
-            f"{context}: expected {describe_value(expected)} (or its negative), "
-            f"got {describe_value(got)}"
+            _("{context}: expected {expected} (or its negative), got {got}").format(
+                context=context, expected=describe_value(expected), got=describe_value(got))
         )
 
 
@@ -342,7 +386,7 @@ def _euler_cases():
 @exercise(
     "09-euler-keys",
     notebook=NOTEBOOK,
-    prompt=(
+    prompt=N_(
         "Write key_turn(a0, a1, t): a0 and a1 are ZYX Euler angles (radians) of two "
         "keys; return the orientation at t of the short, constant-speed turn."
     ),
@@ -365,8 +409,8 @@ def _check_euler_keys(answer):
             got = call(answer, a0.copy(), a1.copy(), t, what=context)
         if not isinstance(got, Quaternion):
             raise Mistake(
-                f"{context} should be a Quaternion, got {describe_value(got)} "
-                f"(of type {type(got).__name__})"
+                _("{context} should be a Quaternion, got {got} (of type {kind})").format(
+                    context=context, got=describe_value(got), kind=type(got).__name__)
             )
         q0, q1 = Quaternion.from_euler(a0, "ZYX"), Quaternion.from_euler(a1, "ZYX")
         expected = slerp(q0, q1, t)
@@ -374,23 +418,25 @@ def _check_euler_keys(answer):
             continue
         if _same_rotation(got, euler_lerp(a0, a1, t, "ZYX")):
             raise Mistake(
-                f"{context}: you interpolated the three angles (the slides' yellow "
-                "path): not the short path, not at constant speed; convert the keys to "
-                "quaternions and slerp"
+                _("{context}: you interpolated the three angles (the slides' yellow "
+                  "path): not the short path, not at constant speed; convert the keys to "
+                  "quaternions and slerp").format(context=context)
             )
         if q0.dot(q1) < 0 and _same_rotation(got, slerp(q0, q1, t, shortest=False)):
+            short_way = _deg(angular_distance(q0, q1))
             raise Mistake(
-                f"{context}: q0·q1 = {float(q0.dot(q1)):.4f} < 0, so this slerp goes the "
-                f"long way ({360 - _deg(angular_distance(q0, q1)):.1f}° instead of "
-                f"{_deg(angular_distance(q0, q1)):.1f}°): use −q1"
+                _("{context}: q0·q1 = {dot:.4f} < 0, so this slerp goes the long way "
+                  "({long_way:.1f}° instead of {short_way:.1f}°): use −q1").format(
+                    context=context, dot=float(q0.dot(q1)), long_way=360 - short_way,
+                    short_way=short_way)
             )
         x0, x1 = Quaternion.from_euler(a0, "zyx"), Quaternion.from_euler(a1, "zyx")
         if _same_rotation(got, slerp(x0, x1, t)):
             raise Mistake(
-                f"{context}: lower-case 'zyx' is extrinsic (fixed axes); the keys are "
-                "intrinsic 'ZYX' (yaw, pitch, roll)"
+                _("{context}: lower-case 'zyx' is extrinsic (fixed axes); the keys are "
+                  "intrinsic 'ZYX' (yaw, pitch, roll)").format(context=context)
             )
         raise Mistake(
-            f"{context}: expected {describe_value(expected)} (or its negative), "
-            f"got {describe_value(got)}"
+            _("{context}: expected {expected} (or its negative), got {got}").format(
+                context=context, expected=describe_value(expected), got=describe_value(got))
         )
