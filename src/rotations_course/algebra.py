@@ -43,6 +43,8 @@ import sympy as sp
 from rotations._backend import is_symbolic
 from rotations.quaternion import Quaternion
 
+from .i18n import _
+
 __all__ = [
     "i",
     "j",
@@ -150,7 +152,7 @@ def _split(expr):
 
 def _word(expr):
     """The non-commutative part of a term as a tuple of units, powers unrolled."""
-    _, nc = sp.sympify(expr).args_cnc()
+    _c, nc = sp.sympify(expr).args_cnc()
     word = []
     for factor in nc:
         if isinstance(factor, sp.Pow) and factor.base in _IMAGINARY:
@@ -340,22 +342,25 @@ class Step:
     @property
     def operation(self):
         """E.g. ``"multiply on the right by k"``."""
-        return f"multiply on the {self.side} by {self.factor}"
+        return _operation(self.side, self.factor)
 
     def lines(self):
         """The step as four short lines of text."""
         return [
-            f"start from   {_eq_str(self.start)}",
-            f"{self.operation}:  {_eq_str(self.multiplied)}",
-            f"use {_eq_str(self.relation)}:  {_eq_str(self.substituted)}",
-            f"hence        {_eq_str(self.result)}",
+            _("start from   {equation}").format(equation=_eq_str(self.start)),
+            _("{operation}:  {equation}").format(operation=self.operation,
+                                                 equation=_eq_str(self.multiplied)),
+            _("use {relation}:  {equation}").format(relation=_eq_str(self.relation),
+                                                    equation=_eq_str(self.substituted)),
+            _("hence        {equation}").format(equation=_eq_str(self.result)),
         ]
 
     def latex_cells(self):
         """The step as six LaTeX cells: start, operation, multiplied, square, after, result."""
         return [
             _eq_latex(self.start),
-            f"\\times {self.factor} \\text{{ on the {self.side}}}",
+            (_("\\times {factor} \\text{{ on the right}}") if self.side == "right"
+             else _("\\times {factor} \\text{{ on the left}}")).format(factor=self.factor),
             _eq_latex(self.multiplied),
             _eq_latex(self.relation),
             _eq_latex(self.substituted),
@@ -365,17 +370,25 @@ class Step:
     def latex(self):
         """The step on one line, in LaTeX."""
         start, operation, multiplied, relation, substituted, result = self.latex_cells()
-        return (
-            f"{start} \\text{{, }} {operation} \\text{{: }} {multiplied}"
-            f" \\text{{; with }} {relation} \\text{{: }} {substituted}"
-            f" \\;\\Rightarrow\\; {result}"
-        )
+        return _(
+            "{start} \\text{{, }} {operation} \\text{{: }} {multiplied}"
+            " \\text{{; with }} {relation} \\text{{: }} {substituted}"
+            " \\;\\Rightarrow\\; {result}"
+        ).format(start=start, operation=operation, multiplied=multiplied,
+                 relation=relation, substituted=substituted, result=result)
 
     def __repr__(self):
         return "\n".join(self.lines())
 
     def _repr_latex_(self):
         return "$" + self.latex() + "$"
+
+
+def _operation(side, factor):
+    """``"multiply on the right by k"`` (``side``: ``"right"`` or ``"left"``)."""
+    if side == "right":
+        return _("multiply on the right by {factor}").format(factor=factor)
+    return _("multiply on the left by {factor}").format(factor=factor)
 
 
 def _eq(lhs, rhs):
@@ -431,16 +444,17 @@ class Derivation:
         return associativity_failures(self.table)
 
     def __repr__(self):
-        out = ["from " + ", ".join(_eq_str(r) for r in self.relations)]
+        out = [_("from {relations}").format(
+            relations=", ".join(_eq_str(r) for r in self.relations))]
         for n, s in enumerate(self.steps, 1):
-            out.append(f"step {n}, {s.product}:")
+            out.append(_("step {n}, {product}:").format(n=n, product=s.product))
             out.extend("    " + line for line in s.lines())
         return "\n".join(out)
 
     def _repr_latex_(self):
         head = " & ".join(
-            ["", "\\text{from}", "\\text{multiply}", "\\text{gives}", "\\text{use}",
-             "\\text{so}", "\\text{hence}"]
+            [""] + ["\\text{" + word + "}" for word in (
+                _("from"), _("multiply"), _("gives"), _("use"), _("so"), _("hence"))]
         )
         rows = [
             " & ".join([f"\\text{{{n}.}}"] + s.latex_cells())
@@ -501,7 +515,7 @@ def derive_multiplication_table(relations=None):
             lhs, rhs = start.lhs * factor, start.rhs * factor
         else:
             lhs, rhs = factor * start.lhs, factor * start.rhs
-        operation = f"multiply on the {side} by {factor}"
+        operation = _operation(side, factor)
         multiplied = _eq(lhs, rhs)
         relation = _eq(factor**2, squares[factor])
         lhs2 = sp.expand(lhs.subs(factor**2, squares[factor]))
@@ -539,8 +553,9 @@ def _solve_for(product, lhs, rhs, operation, relation):
                 break
             return _eq(product, value)
     raise DerivationError(
-        f"cannot solve for {product} after '{operation}' and {_eq_str(relation)}: "
-        f"the equation became {lhs} = {rhs}"
+        _("cannot solve for {product} after '{operation}' and {relation}: "
+          "the equation became {lhs} = {rhs}").format(
+            product=product, operation=operation, relation=_eq_str(relation), lhs=lhs, rhs=rhs)
     )
 
 
@@ -565,7 +580,7 @@ def reduce_units(expr, table=None):
         table = _hamilton_table()
     total = sp.S.Zero
     for term in sp.Add.make_args(sp.expand(sp.sympify(expr))):
-        c, _ = term.args_cnc()
+        c, _nc = term.args_cnc()
         coeff, unit = sp.Mul(*c), sp.S.One
         for u in _word(term):
             cu, unit = table.product(unit, u)

@@ -15,6 +15,8 @@ import numpy as np
 
 from rotations.quaternion import Quaternion
 
+from .i18n import _
+
 __all__ = ["OpCount", "count_ops"]
 
 
@@ -61,7 +63,7 @@ class OpCount:
 
     def __str__(self):
         parts = [f"{v} {k}" for k, v in self.as_dict().items() if v]
-        return " + ".join(parts) if parts else "0 operations"
+        return " + ".join(parts) if parts else _("0 operations")
 
 
 class _Counter:

@@ -16,6 +16,8 @@ import numpy as np
 from rotations.euler import parse_sequence
 from rotations.matrices import rot_axis
 
+from .i18n import N_, _
+
 __all__ = [
     "AXIS_COLORS",
     "METHOD_COLORS",
@@ -122,23 +124,23 @@ def plot_operation_counts(counts, direct, convert, apply, n_max=8):
     q_color, r_color = REPRESENTATION_COLORS["quaternion"], REPRESENTATION_COLORS["matrix"]
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 3.8))
     pos = np.arange(len(counts))
-    for shift, side, color, label in ((-0.2, 0, q_color, "quaternion"),
-                                      (0.2, 1, r_color, "matrix")):
+    for shift, side, color, label in ((-0.2, 0, q_color, _("quaternion")),
+                                      (0.2, 1, r_color, _("matrix"))):
         values = [pair[side] for pair in counts.values()]
         ax1.bar(pos + shift, values, 0.4, color=color, label=label)
         for x, v in zip(pos + shift, values, strict=True):
             ax1.text(x, v + 0.5, v, ha="center", va="bottom")
     ax1.set_xticks(pos, list(counts))
     ax1.set_ylim(0, 1.35 * max(max(pair) for pair in counts.values()))
-    ax1.set_ylabel("operations (counted)")
-    ax1.set_title("One operation on one rotation")
+    ax1.set_ylabel(_("operations (counted)"))
+    ax1.set_title(_("One operation on one rotation"))
     ax1.legend(loc="upper left", ncol=2)
     ns = np.arange(1, n_max + 1)
-    ax2.plot(ns, direct * ns, "o-", color=q_color, label="q v q* each")
-    ax2.plot(ns, convert + apply * ns, "s-", color=r_color, label="convert once, then R v")
-    ax2.set_xlabel("number of vectors N turned by one rotation")
-    ax2.set_ylabel("operations (counted)")
-    ax2.set_title("Many vectors: convert once")
+    ax2.plot(ns, direct * ns, "o-", color=q_color, label=_("q v q* each"))
+    ax2.plot(ns, convert + apply * ns, "s-", color=r_color, label=_("convert once, then R v"))
+    ax2.set_xlabel(_("number of vectors N turned by one rotation"))
+    ax2.set_ylabel(_("operations (counted)"))
+    ax2.set_title(_("Many vectors: convert once"))
     ax2.legend()
     fig.tight_layout()
     return fig
@@ -166,8 +168,8 @@ def plot_drift(runs):
     for dt, run in runs.items():
         name, style = np.dtype(dt).name, "-" if np.dtype(dt) == np.float32 else "--"
         for errors, key, label in (
-            (run.quaternion_error, "quaternion", r"quaternion $|\,\|q\| - 1\,|$"),
-            (run.matrix_error, "matrix", r"matrix $\|R^TR - I\|$"),
+            (run.quaternion_error, "quaternion", _(r"quaternion $|\,\|q\| - 1\,|$")),
+            (run.matrix_error, "matrix", _(r"matrix $\|R^TR - I\|$")),
         ):
             shown = np.where(np.asarray(errors) > 0, errors, np.nan)
             ax.loglog(run.steps, shown, style, color=REPRESENTATION_COLORS[key],
@@ -175,9 +177,9 @@ def plot_drift(runs):
         guide = r"$\varepsilon\sqrt{n}$" if np.dtype(dt) == np.float32 else None
         ax.loglog(run.steps, np.finfo(dt).eps * np.sqrt(run.steps), ":", color="0.5",
                   label=guide)
-    ax.set_xlabel("number of compositions n")
-    ax.set_ylabel("error (median over the chains)")
-    ax.set_title("Drift of long products, never renormalised")
+    ax.set_xlabel(_("number of compositions n"))
+    ax.set_ylabel(_("error (median over the chains)"))
+    ax.set_title(_("Drift of long products, never renormalised"))
     ax.legend(fontsize="x-small", loc="center right")
     return fig
 
@@ -354,7 +356,8 @@ def plot_turns(frames, titles, title, *, elev=25, azim=-120, arcs=True):
             if arcs:
                 draw_turn_arc(ax, frames[n - 1], R)
         draw_frame(ax, R, label="'" * n)
-    fig.suptitle(f"{title}\n(dashed: before the turn; black: its axis and sense)")
+    fig.suptitle(_("{title}\n(dashed: before the turn; black: its axis and sense)").format(
+        title=title))
     return fig
 
 
@@ -388,7 +391,7 @@ def plot_frames(frames, titles, title, *, scale=0.75, elev=22, azim=-58):
                          elev=elev, azim=azim, limit=1.0)
         draw_frame(ax, alpha=0.3, linestyle="--")
         draw_frame(ax, R, label="'", scale=scale)
-    fig.suptitle(f"{title} (dashed: start)")
+    fig.suptitle(_("{title} (dashed: start)").format(title=title))
     return fig
 
 
@@ -448,9 +451,9 @@ def plot_axis_turns(axis, degrees, *, axis_name=None, azim=-20):
     fig = _pyplot().figure(figsize=(4.2 * len(degrees), 4.5))
     for n, angle in enumerate(degrees):
         name = axis_name or f"({', '.join(f'{c:.2f}' for c in axis)})"
-        title = f"{angle:g}° about {name}"
+        title = _("{angle}° about {axis}").format(angle=f"{angle:g}", axis=name)
         if angle % 360 == 0 and angle:
-            title += "\n(back on the rest frame)"
+            title += "\n" + _("(back on the rest frame)")
         ax = new_3d_axes(fig=fig, position=(1, len(degrees), n + 1), azim=azim,
                          limit=1.0, title=title)
         draw_axis_turn(ax, axis, np.deg2rad(angle))
@@ -526,10 +529,10 @@ def plot_paths_on_sphere(paths, *, circle=None, title=None, elev=30, azim=120):
     unit_sphere(ax)
     if circle is not None:
         ax.plot(*np.asarray(circle, dtype=float).T, color=METHOD_COLORS["slerp"],
-                linestyle=":", linewidth=1, label="the whole great circle")
+                linestyle=":", linewidth=1, label=_("the whole great circle"))
     for points, method, label in paths:
         sphere_path(ax, points, method=method, label=label)
-    for marker, where in (("o", "start"), ("s", "end")):
+    for marker, where in (("o", _("start")), ("s", _("end"))):
         ax.plot([], [], marker, color="0.3", label=where)
     fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2,
                fontsize="small")
@@ -605,14 +608,14 @@ def plot_double_cover(marked_deg=40.0, step_deg=5.0):
         left.plot(sign * np.cos(p0), sign * np.sin(p0), mark, color="k", markersize=10,
                   fillstyle="none", label=name)
     v0 = rot_z(2 * p0) @ [1.0, 0.0, 0.0]
-    for mark, size, name in (("o", 10, "x turned by q"), ("s", 14, "x turned by −q")):
+    for mark, size, name in (("o", 10, _("x turned by q")), ("s", 14, _("x turned by −q"))):
         right.plot(v0[0], v0[1], mark, color="k", markersize=size, fillstyle="none",
                    label=name)
-    left.set(title="quaternions cos Φ + sin Φ k", xlabel="w", ylabel="z")
-    right.set(title="where they send x", xlabel="x", ylabel="y")
+    left.set(title=_("quaternions cos Φ + sin Φ k"), xlabel="w", ylabel="z")
+    right.set(title=_("where they send x"), xlabel="x", ylabel="y")
     left.legend(loc="lower left")
     right.legend(loc="lower left", fontsize="small")
-    fig.colorbar(sc, ax=[left, right], label="Φ (degrees)", shrink=0.8)
+    fig.colorbar(sc, ax=[left, right], label=_("Φ (degrees)"), shrink=0.8)
     return fig
 
 
@@ -642,15 +645,15 @@ def plot_pitch_path(t, components, euler_deg, t_lock=0.5):
     for n, name in enumerate("wxyz"):
         left.plot(t, components[:, n], color="k" if n == 0 else AXIS_COLORS[n - 1],
                   label=name)
-    for n, name in enumerate(["yaw (z)", "pitch (y)", "roll (x)"]):
+    for n, name in enumerate([_("yaw (z)"), _("pitch (y)"), _("roll (x)")]):
         right.plot(t, euler_deg[:, n], color=AXIS_COLORS[2 - n], label=name)
     for ax in (left, right):
         ax.axvline(t_lock, color="0.5", linestyle=":")
-        ax.set_xlabel("t (pitch from 45° to 135°)")
+        ax.set_xlabel(_("t (pitch from 45° to 135°)"))
         ax.legend(loc="best")
-    left.set(title="quaternion components: smooth", ylabel="component")
-    right.set(title="to_euler, ZYX: yaw and roll jump at pitch 90°",
-              ylabel="angle (degrees)")
+    left.set(title=_("quaternion components: smooth"), ylabel=_("component"))
+    right.set(title=_("to_euler, ZYX: yaw and roll jump at pitch 90°"),
+              ylabel=_("angle (degrees)"))
     return fig
 
 
@@ -680,16 +683,16 @@ def plot_wz_plane(paths, rays=None, title=None, ax=None):
     """
     plt = _pyplot()
     if ax is None:
-        _, ax = plt.subplots(figsize=(5.6, 5.2))
+        _fig, ax = plt.subplots(figsize=(5.6, 5.2))
     arc = np.deg2rad(np.linspace(-10, 100, 200))
-    ax.plot(np.cos(arc), np.sin(arc), color="0.7", linewidth=1, label="unit circle")
+    ax.plot(np.cos(arc), np.sin(arc), color="0.7", linewidth=1, label=_("unit circle"))
     for name, p in paths.items():
         ax.plot(p.w, p.z, _MARKERS.get(name, "o") + "-", color=METHOD_COLORS[name],
                 label=name, markersize=6, linewidth=1.5)
     if rays is not None:
         for w, z in zip(np.ravel(rays.w), np.ravel(rays.z), strict=True):
             ax.plot([0, w], [0, z], color=METHOD_COLORS["nlerp"], linewidth=0.5)
-    ax.set(xlabel="w (the 1 component)", ylabel="z (the k component)", title=title,
+    ax.set(xlabel=_("w (the 1 component)"), ylabel=_("z (the k component)"), title=title,
            aspect="equal")
     ax.legend(loc="lower left")
     return ax
@@ -718,16 +721,16 @@ def plot_long_and_short_way(long_way, short_way, points, body_paths, labels):
     left = fig.add_subplot(1, 2, 1)
     s = np.linspace(0, 2 * np.pi, 200)
     left.plot(np.cos(s), np.sin(s), color="0.8", linewidth=1)
-    left.plot(long_way.w, long_way.z, linewidth=2.5, label="long way (to r)", **LONG_WAY)
+    left.plot(long_way.w, long_way.z, linewidth=2.5, label=_("long way (to r)"), **LONG_WAY)
     left.plot(short_way.w, short_way.z, color=METHOD_COLORS["slerp"], linewidth=3,
-              label="short way (to -r)")
+              label=_("short way (to -r)"))
     for name, p in points.items():
         left.plot(p.w, p.z, "ko")
         left.annotate(name, (p.w, p.z), xytext=(6, 6), textcoords="offset points")
-    left.set(xlabel="w", ylabel="z", aspect="equal", title="in 4-D: the plane of 1 and k")
+    left.set(xlabel="w", ylabel="z", aspect="equal", title=_("in 4-D: the plane of 1 and k"))
     left.legend(loc="center")
     ax = new_3d_axes(fig=fig, position=(1, 2, 2), limit=1.1, elev=35,
-                     title="in 3-D: the body's x axis")
+                     title=_("in 3-D: the body's x axis"))
     unit_sphere(ax)
     sphere_path(ax, body_paths[0], label=labels[0], **LONG_WAY)
     sphere_path(ax, body_paths[1], method="slerp", label=labels[1])
@@ -750,15 +753,16 @@ def plot_angle_and_speed(t, angle, speed, labels):
     (Axes, Axes)
     """
     plt = _pyplot()
-    _, (left, right) = plt.subplots(1, 2, figsize=(11, 4.3), layout="constrained")
+    _fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.3), layout="constrained")
     mid = (t[1:] + t[:-1]) / 2
     for k in angle:
         style = {"color": METHOD_COLORS[k], "label": labels[k]}
         left.plot(t, angle[k], **style)
         right.plot(mid, speed[k], **style)
-    left.set(xlabel="t", ylabel="angle from the start (degrees)",
-             title="rotation angle from the start")
-    right.set(xlabel="t", ylabel="angular speed (degrees per unit t)", title="angular speed")
+    left.set(xlabel="t", ylabel=_("angle from the start (degrees)"),
+             title=_("rotation angle from the start"))
+    right.set(xlabel="t", ylabel=_("angular speed (degrees per unit t)"),
+              title=_("angular speed"))
     left.legend(loc="upper left")
     return left, right
 
@@ -772,8 +776,8 @@ def _draw_sphere_paths(ax, paths, ticks, labels, current=None, halo=("nlerp",)):
             ax.plot(*np.asarray(ticks[k]).T, "o", color=METHOD_COLORS[k], markersize=3.5)
     # every path starts and ends at the same points: mark them once
     first = next(iter(paths.values()))
-    ax.plot(*first[0], marker="o", label="start", **_END_MARKER)
-    ax.plot(*first[-1], marker="s", label="end", **_END_MARKER)
+    ax.plot(*first[0], marker="o", label=_("start"), **_END_MARKER)
+    ax.plot(*first[-1], marker="s", label=_("end"), **_END_MARKER)
     for k, p in (current or {}).items():
         ax.plot(*p, "o", color=METHOD_COLORS[k], markersize=11, markeredgecolor="k")
 
@@ -816,7 +820,7 @@ def plot_sphere_paths(paths, views, labels=None, ticks=None, current=None, frame
         _draw_sphere_paths(ax, paths, ticks, labels, current, halo)
         if keys is not None:
             ax.plot(*np.asarray(keys).T, "kx", markersize=9, markeredgewidth=2,
-                    linestyle="none", label="keys" if n == 0 else None)
+                    linestyle="none", label=_("keys") if n == 0 else None)
         if frame is not None:
             draw_frame(ax, frame, scale=0.6, linewidth=1.5)
         axes.append(ax)
@@ -846,7 +850,7 @@ def plot_angular_velocity(t, omega, key_times):
     array of Axes
     """
     plt = _pyplot()
-    _, axes = plt.subplots(1, len(omega), figsize=(5.5 * len(omega), 4.2), sharey=True,
+    _fig, axes = plt.subplots(1, len(omega), figsize=(5.5 * len(omega), 4.2), sharey=True,
                            layout="constrained", squeeze=False)
     mid = (t[1:] + t[:-1]) / 2
     keys = ", ".join(f"{k:g}" for k in key_times)
@@ -856,8 +860,9 @@ def plot_angular_velocity(t, omega, key_times):
         ax.plot(mid, np.linalg.norm(w, axis=1), color="k", label="|ω|")
         for key_time in key_times:
             ax.axvline(key_time, color="0.6", linestyle=":")
-        ax.set(xlabel=f"t (keys at {keys})", title=f"{k}: angular velocity")
-    axes[0, 0].set_ylabel("rad per unit t")
+        ax.set(xlabel=_("t (keys at {keys})").format(keys=keys),
+               title=_("{method}: angular velocity").format(method=k))
+    axes[0, 0].set_ylabel(_("rad per unit t"))
     axes[0, 0].legend(loc="upper right")
     return axes[0]
 
@@ -884,7 +889,7 @@ def plot_speed_and_acceleration(t, omega, key_times, labels=None):
     """
     plt = _pyplot()
     labels = labels or {}
-    _, (left, right) = plt.subplots(1, 2, figsize=(11, 4.3), layout="constrained")
+    _fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.3), layout="constrained")
     mid = (t[1:] + t[:-1]) / 2
     top = 0.0
     for k, w in omega.items():
@@ -899,9 +904,9 @@ def plot_speed_and_acceleration(t, omega, key_times, labels=None):
     for ax in (left, right):
         for key_time in key_times:
             ax.axvline(key_time, color="0.6", linestyle=":")
-        ax.set_xlabel(f"t (keys at {keys})")
-    left.set(ylabel="rad per unit t", title="angular speed |ω|")
-    right.set(ylabel="rad per unit t²", title="angular acceleration |dω/dt|")
+        ax.set_xlabel(_("t (keys at {keys})").format(keys=keys))
+    left.set(ylabel=_("rad per unit t"), title=_("angular speed |ω|"))
+    right.set(ylabel=_("rad per unit t²"), title=_("angular acceleration |dω/dt|"))
     left.legend(loc="upper right")
     return left, right
 
@@ -973,7 +978,9 @@ def gimbal_rings(angles, seq="ZYX", radii=(1.0, 0.82, 0.64), n_points=97, tol=1e
 
 #: Direction of the light that shades the gimbal's rings (world frame).
 _LIGHT = np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8])
-_RING_NAMES = ("outer", "middle", "inner")
+#: Legend names of the rings, outer to inner (``{axis}``: the axle's letter).
+_RING_NAMES = (N_("outer ring (about {axis})"), N_("middle ring (about {axis})"),
+               N_("inner ring (about {axis})"))
 
 
 def _shaded(color, shade):
@@ -1038,7 +1045,7 @@ def draw_gimbal(ax, angles, seq="ZYX", radii=(1.0, 0.82, 0.64), linewidth=3.0, *
 
     geo = gimbal_rings(angles, seq, radii=radii, n_points=73 if width > 0 else 97)
     colors = [AXIS_COLORS[a] for a in geo["axes"]]
-    labels = [f"{_RING_NAMES[n]} ring (about {'xyz'[geo['axes'][n]]})" for n in range(3)]
+    labels = [_(_RING_NAMES[n]).format(axis="xyz"[geo["axes"][n]]) for n in range(3)]
     ring_lines, bands, band_ring = [], None, np.zeros(0, dtype=int)
     polys, faces = np.zeros((0, 4, 3)), np.zeros((0, 4))
     if width > 0:
@@ -1098,8 +1105,13 @@ def draw_gimbal(ax, angles, seq="ZYX", radii=(1.0, 0.82, 0.64), linewidth=3.0, *
 
 
 #: Legend names of the three rings of a "ZYX" gimbal (the axle of each ring).
-ZYX_RING_NAMES = ("outer ring (about z)", "middle ring (about y')",
-                  "inner ring (about x'')")
+#: Marked only: show them with ``_(name)``.
+ZYX_RING_NAMES = (N_("outer ring (about z)"), N_("middle ring (about y')"),
+                  N_("inner ring (about x'')"))
+
+
+def _zyx_ring_names():
+    return tuple(_(name) for name in ZYX_RING_NAMES)
 
 
 def draw_gimbal_axles(ax, geometry):
@@ -1157,7 +1169,7 @@ def plot_gimbals(settings, titles, title, *, body=False, elev=22, azim=-58):
                          elev=elev, azim=azim, limit=1.0)
         out = draw_gimbal(ax, angles, "ZYX", axles=False, body=body)
         draw_gimbal_axles(ax, out["geometry"])
-    fig.legend(out["rings"] + out["pins"][:1], ZYX_RING_NAMES + ("pins (grey)",),
+    fig.legend(out["rings"] + out["pins"][:1], _zyx_ring_names() + (_("pins (grey)"),),
                loc="lower center", ncol=4 if len(settings) > 2 else 2)
     fig.suptitle(title)
     return fig
@@ -1178,16 +1190,16 @@ def plot_orientation(yaw_deg, pitch_deg, roll_deg, *, elev=22, azim=-58):
     angles = np.deg2rad([yaw_deg, pitch_deg, roll_deg])
     fig = _pyplot().figure(figsize=(10, 4.6))
     ax = new_3d_axes(fig=fig, position=121, elev=elev, azim=azim, limit=1.0,
-                     title="the turned frame (dashed: start)")
+                     title=_("the turned frame (dashed: start)"))
     draw_frame(ax, alpha=0.3, linestyle="--")
     draw_frame(ax, euler_to_matrix(angles, "ZYX"), label="'" * 3)
     ax = new_3d_axes(fig=fig, position=122, elev=elev, azim=azim, limit=1.0,
-                     title="the gimbal, carrying the frame")
+                     title=_("the gimbal, carrying the frame"))
     out = draw_gimbal(ax, angles, "ZYX", axles=False, body=True)
     draw_gimbal_axles(ax, out["geometry"])
-    fig.legend(out["rings"], ZYX_RING_NAMES, loc="lower center", ncol=3)
-    fig.suptitle(f"yaw {_degrees(yaw_deg)}, pitch {_degrees(pitch_deg)}, "
-                 f"roll {_degrees(roll_deg)}")
+    fig.legend(out["rings"], _zyx_ring_names(), loc="lower center", ncol=3)
+    fig.suptitle(_("yaw {yaw}, pitch {pitch}, roll {roll}").format(
+        yaw=_degrees(yaw_deg), pitch=_degrees(pitch_deg), roll=_degrees(roll_deg)))
     return fig
 
 
@@ -1385,7 +1397,7 @@ def animate_skeletons(positions, parents, *, titles, colors, trail=None, frames=
         if captions is not None:
             caption.set_text(captions[k])
 
-    moving = [a for _, lines, path in panels for a in [*lines, path] if a is not None]
+    moving = [a for _x, lines, path in panels for a in [*lines, path] if a is not None]
     try:
         return animated_png(fig, update, range(len(motions[0])) if frames is None else frames,
                             artists=[*moving, caption], interval=interval)
@@ -1401,7 +1413,7 @@ def new_complex_axes(ax=None, *, limit=1.6, title=None, unit_circle=True, figsiz
     Axes
     """
     if ax is None:
-        _, ax = _pyplot().subplots(figsize=figsize)
+        _fig, ax = _pyplot().subplots(figsize=figsize)
     ax.set_xlim(-limit, limit)
     ax.set_ylim(-limit, limit)
     ax.set_aspect("equal")
@@ -1436,7 +1448,7 @@ def _origin(ax):
     ax.annotate("O", (0, 0), xytext=(-14, -14), textcoords="offset points")
 
 
-def plot_complex_plane(z, *, limit=None, title="The complex plane"):
+def plot_complex_plane(z, *, limit=None, title=None):
     """A labelled Argand diagram of ``z``: x, y, r = |z|, theta = arg z, and z-bar.
 
     Parameters
@@ -1445,7 +1457,8 @@ def plot_complex_plane(z, *, limit=None, title="The complex plane"):
         A non-zero number.
     limit : float, optional
         Half-width of the plane shown (default: 1.3 |z|).
-    title : str
+    title : str, optional
+        Default: "The complex plane", in the current language.
 
     Returns
     -------
@@ -1456,6 +1469,8 @@ def plot_complex_plane(z, *, limit=None, title="The complex plane"):
         raise ValueError("z = 0 has no argument: give a non-zero number")
     r, theta = abs(z), np.angle(z)
     limit = 1.3 * r if limit is None else limit
+    if title is None:
+        title = _("The complex plane")
     ax = new_complex_axes(limit=limit, title=title, unit_circle=False,
                           figsize=(5, 5))
     _origin(ax)
@@ -1466,7 +1481,7 @@ def plot_complex_plane(z, *, limit=None, title="The complex plane"):
     ax.plot([z.real, z.real], [0, z.imag], ":", color="0.4")
     ax.plot([0, z.real], [z.imag, z.imag], ":", color="0.4")
     ax.plot([z.real, z.real], [z.imag, -z.imag], "--", color="C1", linewidth=0.8,
-            label="mirror in the real axis")
+            label=_("mirror in the real axis"))
     ax.text(z.real, -0.08 * limit * np.sign(z.imag or 1), "x", ha="center",
             va="center", fontsize="large")
     ax.text(-0.08 * limit * np.sign(z.real or 1), z.imag, "y", ha="center",
@@ -1532,14 +1547,14 @@ def plot_product_arcs(z1, z2, *, limit=2.2):
         s = np.linspace(np.angle(start), np.angle(end), 50)
         return radius * np.exp(1j * s)
 
-    ax = new_complex_axes(limit=limit, title="moduli multiply, arguments add")
+    ax = new_complex_axes(limit=limit, title=_("moduli multiply, arguments add"))
     for zz, name, color in ((z1, "$z_1$", "C0"), (z2, "$z_2$", "C1"),
                             (z12, "$z_1 z_2$", "C3")):
         draw_complex(ax, [0, zz], closed=False, color=color, label=name,
                      marker="o", markevery=[1])
         ax.text(zz.real + 0.08, zz.imag + 0.08, name, color=color)
     for points, color, name in ((arc(1, z1, 0.45), "C0", r"$\arg z_1$"),
-                                (arc(z1, z12, 0.75), "C1", r"$\arg z_2$, from $\arg z_1$"),
+                                (arc(z1, z12, 0.75), "C1", _(r"$\arg z_2$, from $\arg z_1$")),
                                 (arc(1, z12, 0.3), "C3", r"$\arg z_1 z_2$")):
         ax.plot(points.real, points.imag, "--", color=color, label=name)
     ax.legend(loc="lower left", ncols=2)
@@ -1561,13 +1576,13 @@ def plot_circle_interpolation(z0, z1, n=9):
     z0, z1 = complex(z0), complex(z1)
     t = np.linspace(0.0, 1.0, n)
     lerp = (1 - t) * z0 + t * z1
-    ax = new_complex_axes(limit=1.3, title="From $z_0$ to $z_1$ at evenly spaced t",
+    ax = new_complex_axes(limit=1.3, title=_("From $z_0$ to $z_1$ at evenly spaced t"),
                           figsize=(5, 5))
     _origin(ax)
     for points, method, label, marker in (
-            (lerp, "lerp", "lerp: along the chord", "o"),
-            (lerp / np.abs(lerp), "nlerp", "lerp, normalised: uneven", "s"),
-            (z0 * (z1 / z0) ** t, "slerp", r"$z_0 (z_1/z_0)^t$: even", "^")):
+            (lerp, "lerp", _("lerp: along the chord"), "o"),
+            (lerp / np.abs(lerp), "nlerp", _("lerp, normalised: uneven"), "s"),
+            (z0 * (z1 / z0) ** t, "slerp", _(r"$z_0 (z_1/z_0)^t$: even"), "^")):
         ax.plot(points.real, points.imag, marker, linestyle="none",
                 color=METHOD_COLORS[method], label=label, markersize=6)
     for p in lerp / np.abs(lerp):
@@ -1605,15 +1620,15 @@ def plot_unit_cycle():
         ax.annotate("", xy=start + 0.78 * (end - start), xytext=start + 0.22 * (end - start),
                     arrowprops=dict(arrowstyle="-|>", color="black", linewidth=1.6,
                                     mutation_scale=18))
-    ax.text(0, -0.95, "along an arrow: $ij = k,\\ jk = i,\\ ki = j$", ha="center",
+    ax.text(0, -0.95, _("along an arrow: $ij = k,\\ jk = i,\\ ki = j$"), ha="center",
             va="center")
-    ax.text(0, -1.25, "against it: $ji = -k,\\ kj = -i,\\ ik = -j$", ha="center",
+    ax.text(0, -1.25, _("against it: $ji = -k,\\ kj = -i,\\ ik = -j$"), ha="center",
             va="center", color="0.35")
     ax.set_xlim(-1.6, 1.6)
     ax.set_ylim(-1.4, 1.5)
     ax.set_aspect("equal")
     ax.axis("off")
-    ax.set_title("The cycle of the units (like $e_x \\times e_y = e_z$)")
+    ax.set_title(_("The cycle of the units (like $e_x \\times e_y = e_z$)"))
     return fig
 
 

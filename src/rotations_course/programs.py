@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from rotations._kernels import quaternion_to_matrix, rotate_vector
 from rotations.quaternion import Quaternion
 
+from .i18n import N_, _
 from .opcount import OpCount, _expressions, count_ops
 from .written_out import _gram_schmidt_columns
 
@@ -61,6 +62,8 @@ class Program:
     Parameters
     ----------
     title : str
+        Shown translated (see :mod:`rotations_course.i18n`) when the course's
+        programs mark it with ``N_``.
     inputs : sequence of SymPy symbols
         The input variables (for :meth:`evaluate`).
     doubling : ``"mul"`` or ``"add"``
@@ -80,10 +83,15 @@ class Program:
     """
 
     def __init__(self, title, inputs=(), doubling="mul"):
-        self.title = title
+        self._title = title
         self.inputs = tuple(inputs)
         self.doubling = doubling
         self.steps = []
+
+    @property
+    def title(self):
+        """The title, in the current language."""
+        return _(self._title)
 
     def let(self, name, exprs):
         """Record the step ``name = exprs`` and return its fresh symbol(s).
@@ -132,13 +140,15 @@ class Program:
 
     def table(self):
         """One line per step: its name, its size and what it costs."""
-        lines = [f"{self.title}:"]
-        width = max([len("total")] + [len(s.name) for s in self.steps])
-        for s in self.steps:
-            n = len(s.exprs)
-            size = f"{n:2d} value" + ("s" if n > 1 else " ")
-            lines.append(f"  {s.name:<{width}}  {size}  {s.cost}")
-        lines.append(f"  {'total':<{width}}  {'':9s}  {self.cost}")
+        lines = [_("{title}:").format(title=self.title)]
+        total = _("total")
+        width = max([len(total)] + [len(s.name) for s in self.steps])
+        sizes = [(_("{n} values") if len(s.exprs) > 1 else _("{n} value ")).format(
+            n=f"{len(s.exprs):2d}") for s in self.steps]
+        size_width = max([9] + [len(size) for size in sizes])
+        for s, size in zip(self.steps, sizes, strict=True):
+            lines.append(f"  {s.name:<{width}}  {size:<{size_width}}  {s.cost}")
+        lines.append(f"  {total:<{width}}  {'':{size_width}s}  {self.cost}")
         return "\n".join(lines)
 
     def __repr__(self):
@@ -154,7 +164,7 @@ def _symbols(names):
 def quaternion_composition_program(doubling="mul"):
     """The Hamilton product ``p q`` of two quaternions of distinct symbols."""
     p, q = _symbols("p0:4"), _symbols("q0:4")
-    prog = Program("quaternion composition p q", p + q, doubling)
+    prog = Program(N_("quaternion composition p q"), p + q, doubling)
     prog.let("r", Quaternion(*p) * Quaternion(*q))
     return prog
 
@@ -169,7 +179,7 @@ def matrix_composition_program(doubling="mul"):
     import sympy
 
     a, b = _symbols("a0:9"), _symbols("b0:9")
-    prog = Program("matrix composition A B", a + b, doubling)
+    prog = Program(N_("matrix composition A B"), a + b, doubling)
     prog.let("C", sympy.Matrix(3, 3, a) * sympy.Matrix(3, 3, b))
     return prog
 
@@ -179,7 +189,7 @@ def matrix_vector_program(doubling="mul"):
     import sympy
 
     r, v = _symbols("r0:9"), _symbols("v0:3")
-    prog = Program("matrix times vector R v", r + v, doubling)
+    prog = Program(N_("matrix times vector R v"), r + v, doubling)
     prog.let("Rv", sympy.Matrix(3, 3, r) * sympy.Matrix(v))
     return prog
 
@@ -188,7 +198,7 @@ def rotation_two_products_program(doubling="mul"):
     """``q (s + v) q*`` as two general Hamilton products (nothing exploited)."""
     q, u = _symbols("w x y z"), _symbols("s v0:3")
     Q = Quaternion(*q)
-    prog = Program("q v q* as two full products", q + u, doubling)
+    prog = Program(N_("q v q* as two full products"), q + u, doubling)
     t = prog.let("t", Q * Quaternion(*u))
     prog.let("r", Quaternion(*t) * Q.conjugate())
     return prog
@@ -198,7 +208,7 @@ def rotation_sandwich_program(doubling="mul"):
     """``q (0 + v) q*`` with the zero scalar of ``0 + v`` used, vector part only."""
     q, v = _symbols("w x y z"), _symbols("v0:3")
     Q = Quaternion(*q)
-    prog = Program("q (0 + v) q*, zeros used", q + v, doubling)
+    prog = Program(N_("q (0 + v) q*, zeros used"), q + v, doubling)
     t = prog.let("t", Q * Quaternion.pure(v))
     prog.let("r", list((Quaternion(*t) * Q.conjugate()).vector))
     return prog
@@ -211,7 +221,7 @@ def rotation_cross_form_program(doubling="mul"):
     :meth:`Quaternion.rotate`, recorded on symbols.
     """
     q, v = _symbols("w x y z"), _symbols("v0:3")
-    prog = Program("q v q* as v + w t + u x t", q + v, doubling)
+    prog = Program(N_("q v q* as v + w t + u x t"), q + v, doubling)
     rotate_vector(q, v, let=prog.let)
     return prog
 
@@ -226,7 +236,7 @@ def quaternion_to_matrix_program(doubling="mul"):
     distribute the 2 of ``2 (x y - w z)`` into each term, hence the steps.)
     """
     q = _symbols("w x y z")
-    prog = Program("quaternion to matrix", q, doubling)
+    prog = Program(N_("quaternion to matrix"), q, doubling)
     quaternion_to_matrix(q, let=prog.let)
     return prog
 
@@ -234,7 +244,7 @@ def quaternion_to_matrix_program(doubling="mul"):
 def quaternion_normalization_program(doubling="mul"):
     """``q / |q|`` from :meth:`Quaternion.normalized`."""
     q = _symbols("w x y z")
-    prog = Program("quaternion normalisation q / |q|", q, doubling)
+    prog = Program(N_("quaternion normalisation q / |q|"), q, doubling)
     prog.let("n", Quaternion(*q).normalized())
     return prog
 
@@ -242,7 +252,7 @@ def quaternion_normalization_program(doubling="mul"):
 def gram_schmidt_program(doubling="mul"):
     """The steps of :func:`gram_schmidt` on a matrix of symbols."""
     m = _symbols("m0:9")
-    prog = Program("matrix re-orthonormalisation (Gram-Schmidt)", m, doubling)
+    prog = Program(N_("matrix re-orthonormalisation (Gram-Schmidt)"), m, doubling)
     c0 = [m[3 * i + 0] for i in range(3)]
     c1 = [m[3 * i + 1] for i in range(3)]
     _gram_schmidt_columns(c0, c1, prog.let)
@@ -264,7 +274,7 @@ def rotation_vector_unpacking_program(doubling="mul"):
     import sympy
 
     r = _symbols("r0:3")
-    prog = Program("rotation vector to quaternion", r, doubling)
+    prog = Program(N_("rotation vector to quaternion"), r, doubling)
     theta = prog.let("angle", sympy.sqrt(sum(c * c for c in r)))
     half = prog.let("half", theta / 2)
     c, s = prog.let("cos, sin", [sympy.cos(half), sympy.sin(half)])
@@ -285,7 +295,7 @@ def quaternion_to_euler_program(doubling="mul"):
     import sympy
 
     w, x, y, z = q = _symbols("w x y z")
-    prog = Program("quaternion to ZYX angles", q, doubling)
+    prog = Program(N_("quaternion to ZYX angles"), q, doubling)
     s = prog.let("sums", [w * z + x * y, w * y - x * z, w * x + y * z,
                           y * y + z * z, x * x + y * y])
     d = prog.let("twice", [2 * e for e in s])
@@ -306,7 +316,7 @@ def _half_angle_steps(prog, q):
 def quaternion_to_axis_angle_program(doubling="mul"):
     """From a unit quaternion ``w + u`` to its axis ``u / |u|`` and angle ``2 atan2(|u|, w)``."""
     q = _symbols("w x y z")
-    prog = Program("quaternion to axis and angle", q, doubling)
+    prog = Program(N_("quaternion to axis and angle"), q, doubling)
     u, s, angle = _half_angle_steps(prog, q)
     k = prog.let("k", 1 / s)
     prog.let("axis, angle", [*(k * c for c in u), angle])
@@ -316,7 +326,7 @@ def quaternion_to_axis_angle_program(doubling="mul"):
 def quaternion_to_rotation_vector_program(doubling="mul"):
     """From a unit quaternion ``w + u`` to ``r = angle * u / |u|``, angle ``2 atan2(|u|, w)``."""
     q = _symbols("w x y z")
-    prog = Program("quaternion to rotation vector", q, doubling)
+    prog = Program(N_("quaternion to rotation vector"), q, doubling)
     u, s, angle = _half_angle_steps(prog, q)
     k = prog.let("k", angle / s)
     prog.let("r", [k * c for c in u])
@@ -347,12 +357,12 @@ def conversion_programs(doubling="mul"):
     angles = _symbols("psi theta phi")
     *axis, alpha = _symbols("n0:3 alpha")
     return {
-        "Euler -> q": _single_step("ZYX angles to quaternion", angles,
+        "Euler -> q": _single_step(N_("ZYX angles to quaternion"), angles,
                                    euler_to_quaternion(angles, "ZYX"), doubling),
-        "Euler -> R": _single_step("ZYX angles to matrix", angles,
+        "Euler -> R": _single_step(N_("ZYX angles to matrix"), angles,
                                    euler_to_matrix(angles, "ZYX"), doubling),
         "axis-angle -> q": _single_step(
-            "axis and angle to quaternion", (*axis, alpha),
+            N_("axis and angle to quaternion"), (*axis, alpha),
             Quaternion.from_axis_angle(axis, alpha, normalize=False), doubling),
         "rot. vector -> q": rotation_vector_unpacking_program(doubling),
         "q -> Euler": quaternion_to_euler_program(doubling),

@@ -15,6 +15,7 @@ import numpy as np
 from rotations import Quaternion, slerp
 
 from . import sphere
+from .i18n import _
 from .plotting import (
     AXIS_COLORS,
     METHOD_COLORS,
@@ -101,13 +102,14 @@ def landmarks_figure(n_circles=3, seed=7, limit=2.0):
     plt = _pyplot()
     fig = plt.figure(figsize=(5.4, 5.4), layout="constrained")
     ax = new_3d_axes(fig=fig, limit=limit, elev=22, azim=35,
-                     title="S³ projected from −1 onto the pure quaternions")
+                     title=_("S³ projected from −1 onto the pure quaternions"))
     unit_sphere(ax, alpha=0.15)
     t = np.linspace(-np.pi + 0.05, np.pi - 0.05, 401)
     for n, name in enumerate("ijk"):
         path = sphere.one_parameter_subgroup(np.eye(3)[n], t).as_array()
         draw_projected(ax, path, limit, color=AXIS_COLORS[n], linewidth=2,
-                       label=f"e^({name} t): a line along {'xyz'[n]}")
+                       label=_("e^({unit} t): a line along {axis}").format(
+                           unit=name, axis="xyz"[n]))
     rng = np.random.default_rng(seed)
     s = np.linspace(0, 2 * np.pi, 721)
     for n in range(n_circles):
@@ -115,9 +117,9 @@ def landmarks_figure(n_circles=3, seed=7, limit=2.0):
         circle = sphere.great_circle(q / np.linalg.norm(q), r, s)
         draw_projected(ax, circle, limit, color="0.35", linewidth=1.2,
                        linestyle="--",
-                       label="random great circles" if n == 0 else None)
-    _mark(ax, (0, 0, 0), "1 (identity)")
-    ax.plot([], [], color="0.55", linewidth=0.8, label="unit sphere: half turns")
+                       label=_("random great circles") if n == 0 else None)
+    _mark(ax, (0, 0, 0), _("1 (identity)"))
+    ax.plot([], [], color="0.55", linewidth=0.8, label=_("unit sphere: half turns"))
     ax.legend(loc="upper left", fontsize="x-small")
     return fig
 
@@ -134,17 +136,19 @@ def slerp_ways_figure(q, r, limit=2.0, n=201):
     short = np.rad2deg(2 * np.arccos(min(abs(q.dot(r)), 1.0)))
     fig = plt.figure(figsize=(5.4, 5.4), layout="constrained")
     ax = new_3d_axes(fig=fig, limit=limit, elev=25, azim=-60,
-                     title=f"q·r = {q.dot(r):.2f} < 0: two ways round")
+                     title=_("q·r = {dot} < 0: two ways round").format(dot=f"{q.dot(r):.2f}"))
     unit_sphere(ax, alpha=0.12)
     circle = sphere.great_circle(q, r, np.linspace(0, 2 * np.pi, 721))
     draw_projected(ax, circle, limit, color="0.6", linewidth=1, linestyle=":",
-                   label="the great circle through q and r")
+                   label=_("the great circle through q and r"))
     draw_projected(ax, slerp(q, r, t).as_array(), limit,
                    color=METHOD_COLORS["slerp"], linewidth=3,
-                   label=f"slerp: the short way, to −r ({short:.0f}° turn)")
+                   label=_("slerp: the short way, to −r ({angle}° turn)").format(
+                       angle=f"{short:.0f}"))
     draw_projected(ax, slerp(q, r, t, shortest=False).as_array(), limit,
                    color=LONG_WAY_COLOR, linewidth=3,
-                   label=f"no sign flip: the long way, to r ({360 - short:.0f}°)")
+                   label=_("no sign flip: the long way, to r ({angle}°)").format(
+                       angle=f"{360 - short:.0f}"))
     _mark(ax, sphere.project(q), "q")
     _mark(ax, sphere.project(r), "r", color=LONG_WAY_COLOR)
     _mark(ax, sphere.project(-r), "−r", color="tab:cyan")
@@ -160,26 +164,26 @@ def _double_cover_circle(ax, angle, limit):
     ax.plot(np.cos(s), np.sin(s), color="0.7", linewidth=1)
     trail = np.linspace(0, half, 200)
     ax.plot(np.cos(trail), np.sin(trail), color=METHOD_COLORS["slerp"],
-            linewidth=3, label="q from 0° to θ")
+            linewidth=3, label=_("q from 0° to θ"))
     ax.axvline(0, color=AXIS_COLORS[2], linewidth=2,
-               label="the pure quaternions (the N axis)")
+               label=_("the pure quaternions (the N axis)"))
     w, y = np.cos(half), np.sin(half)
     # The line from -1 through q, up to the N axis (or the edge of the box).
     reach = 1 / (1 + w) if w > -1 + 1e-9 else np.inf
     stop = min(max(1.0, reach), limit / abs(y) if abs(y) > 1e-12 else np.inf)
     if np.isfinite(stop):
         ax.plot([-1, -1 + stop * (1 + w)], [0, stop * y], color="0.3",
-                linestyle="--", linewidth=1, label="the line from −1")
+                linestyle="--", linewidth=1, label=_("the line from −1"))
     if np.isfinite(reach) and abs(y * reach) <= limit:
         ax.plot(0, y * reach, "s", color=AXIS_COLORS[2], markersize=8,
-                label=f"its shadow, tan(θ/4) = {y * reach:.2f}")
+                label=_("its shadow, tan(θ/4) = {value}").format(value=f"{y * reach:.2f}"))
     else:
-        ax.annotate("shadow at ∞", (0, limit * 0.9), xytext=(0.1, limit * 0.85))
+        ax.annotate(_("shadow at ∞"), (0, limit * 0.9), xytext=(0.1, limit * 0.85))
     ax.plot(-1, 0, "o", color="0.3", markersize=6)
     ax.annotate("−1", (-1, 0), xytext=(-1.45, -0.3))
     ax.plot(w, y, "o", color="k", markersize=8, label="q = cos(θ/2) + sin(θ/2) N")
     ax.set(xlim=(-1.6, 1.6), ylim=(-limit, limit), aspect="equal",
-           xlabel="w (the real part)", ylabel="component along N",
+           xlabel=_("w (the real part)"), ylabel=_("component along N"),
            title=f"θ = {angle:.0f}°: q = {w:+.2f} {y:+.2f} N")
     ax.legend(loc="lower right", fontsize="x-small")
 
@@ -196,13 +200,14 @@ def double_cover_figure(angle, axis=(0.0, 0.0, 1.0), limit=2.2):
     left = fig.add_subplot(121)
     _double_cover_circle(left, angle, limit)
     right = new_3d_axes(fig=fig, position=122, limit=1.2,
-                        title=f"the frame turned by {angle:.0f}° about N")
+                        title=_("the frame turned by {angle}° about N").format(
+                            angle=f"{angle:.0f}"))
     q = Quaternion.from_axis_angle(axis, np.deg2rad(angle))
     draw_frame(right, np.eye(3), alpha=0.25, linestyle=":")
     draw_frame(right, q, label="'")
     n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
     right.plot(*np.stack([-1.1 * n, 1.1 * n]).T, color="k", linewidth=1,
-               label="the axis N")
+               label=_("the axis N"))
     right.legend(loc="upper left", fontsize="x-small")
     return fig
 
@@ -286,15 +291,16 @@ def belt_figure(stages=(1.0, 0.75, 0.5, 0.25, 0.0), limit=2.0):
     for n, s in enumerate(stages):
         ax = _belt_axes(top, (1, k, n + 1))
         angle = _draw_belt(ax, s)
-        ax.set_title(f"s = {s:.2f}\nturns {angle:.0f}° in all", color=colors[n])
+        ax.set_title(_("s = {s}\nturns {angle}° in all").format(s=f"{s:.2f}", angle=f"{angle:.0f}"),
+                     color=colors[n])
     ax = bottom.add_subplot(1, 1, 1)
     for n, s in enumerate(stages):
         p = visible_shadow(sphere.belt_loop(s, t), limit)
         ax.plot(p[:, 0], p[:, 2], color=colors[n], label=f"s = {s:.2f}")
-    ax.plot(0, 0, "o", color="k", label="1, the identity")
+    ax.plot(0, 0, "o", color="k", label=_("1, the identity"))
     ax.set(xlim=(-limit, limit), ylim=(-limit, limit), aspect="equal",
            xlabel="x", ylabel="z",
-           title="the same loops in S³, projected (in the plane y = 0)")
+           title=_("the same loops in S³, projected (in the plane y = 0)"))
     ax.legend(loc="center left", fontsize="x-small", bbox_to_anchor=(1.02, 0.5))
     return fig
 
@@ -321,7 +327,7 @@ def belt_animation(n_frames=16, size=3.0, dpi=80, duration=120):
         fig = plt.figure(figsize=(size, size * 1.25), dpi=dpi)
         ax = _belt_axes(fig, 111)
         angle = _draw_belt(ax, float(s))
-        ax.set_title(f"s = {s:.2f}: {angle:3.0f}° in all")
+        ax.set_title(_("s = {s}: {angle}° in all").format(s=f"{s:.2f}", angle=f"{angle:3.0f}"))
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=dpi)
         plt.close(fig)
@@ -345,9 +351,9 @@ def hopf_figure(polar_angle=3 * np.pi / 4, n_fibres=8, a=(0.0, 0.0, 1.0),
     plt = _pyplot()
     fig = plt.figure(figsize=(10, 5), layout="constrained")
     left = new_3d_axes(fig=fig, position=121, limit=1.2,
-                       title="directions b = q a q* (a = z)")
+                       title=_("directions b = q a q* (a = z)"))
     right = new_3d_axes(fig=fig, position=122, limit=limit,
-                        title="their fibres in S³, projected")
+                        title=_("their fibres in S³, projected"))
     unit_sphere(left, alpha=0.12)
     colors = plt.get_cmap("plasma")(np.linspace(0, 0.85, n_fibres))
     t = np.linspace(0, 2 * np.pi, 721)
@@ -361,7 +367,8 @@ def hopf_figure(polar_angle=3 * np.pi / 4, n_fibres=8, a=(0.0, 0.0, 1.0),
     for b, color, name in ((a, AXIS_COLORS[2], "b = a"), (-a, "k", "b = −a")):
         left.plot(*b, "s", color=color, markersize=7, label=name)
         draw_projected(right, sphere.fibre(a, b, t).as_array(), limit,
-                       color=color, linewidth=2.5, label=f"fibre over {name}")
+                       color=color, linewidth=2.5,
+                       label=_("fibre over {direction}").format(direction=name))
     left.legend(loc="upper left", fontsize="x-small")
     right.legend(loc="upper left", fontsize="x-small")
     return fig

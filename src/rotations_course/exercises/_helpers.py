@@ -7,6 +7,8 @@ import numpy as np
 from rotations._backend import is_symbolic
 from rotations.quaternion import Quaternion, same_rotation
 
+from ..i18n import _
+
 
 class Mistake(Exception):
     """Raised by an exercise test; its message is the verdict shown to the learner."""
@@ -27,12 +29,13 @@ def describe_value(value):
     return text if len(text) <= 120 else text[:117] + "..."
 
 
-def require_callable(answer, what="a function"):
-    """Refuse an answer that is not callable."""
+def require_callable(answer, what=None):
+    """Refuse an answer that is not callable (``what``: what was expected, "a function")."""
     if not callable(answer):
         raise Mistake(
-            f"expected {what}, got {describe_value(answer)} "
-            f"(of type {type(answer).__name__})"
+            _("expected {what}, got {got} (of type {type})").format(
+                what=_("a function") if what is None else what,
+                got=describe_value(answer), type=type(answer).__name__)
         )
 
 
@@ -40,8 +43,8 @@ def require_quaternion(got, context):
     """Return ``got`` if it is a Quaternion, else a :class:`Mistake` saying what it is."""
     if not isinstance(got, Quaternion):
         raise Mistake(
-            f"{context} should be a Quaternion, got {describe_value(got)} "
-            f"(of type {type(got).__name__})"
+            _("{context} should be a Quaternion, got {got} (of type {type})").format(
+                context=context, got=describe_value(got), type=type(got).__name__)
         )
     return got
 
@@ -60,10 +63,11 @@ def call(func, *args, what=None):
         raise
     except Exception as err:
         shown = what or "{}({})".format(
-            getattr(func, "__name__", "your function"),
+            getattr(func, "__name__", _("your function")),
             ", ".join(describe_value(a) for a in args),
         )
-        raise Mistake(f"{shown} raised {type(err).__name__}: {err}") from None
+        raise Mistake(_("{call} raised {error}: {message}").format(
+            call=shown, error=type(err).__name__, message=err)) from None
 
 
 def _as_array(value):
@@ -73,6 +77,11 @@ def _as_array(value):
         return np.array(np.asarray(value.evalf() if hasattr(value, "evalf") else value),
                         dtype=float)
     return np.asarray(value, dtype=float)
+
+
+def _expected_got(context, expected, got):
+    return _("{context}: expected {expected}, got {got}").format(
+        context=context, expected=describe_value(expected), got=describe_value(got))
 
 
 def expect_close(got, expected, context, atol=1e-9):
@@ -86,22 +95,21 @@ def expect_close(got, expected, context, atol=1e-9):
         g, e = _as_array(got), _as_array(expected)
     except (TypeError, ValueError):
         raise Mistake(
-            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}, "
-            "which is not a number"
+            _("{context}: expected {expected}, got {got}, which is not a number").format(
+                context=context, expected=describe_value(expected), got=describe_value(got))
         ) from None
     if g.shape != e.shape:
         raise Mistake(
-            f"{context}: expected shape {e.shape}, got shape {g.shape} "
-            f"({describe_value(got)})"
+            _("{context}: expected shape {expected}, got shape {shape} ({got})").format(
+                context=context, expected=e.shape, shape=g.shape, got=describe_value(got))
         )
     if np.any(np.isnan(g)) and not np.any(np.isnan(e)):
         raise Mistake(
-            f"{context}: got NaN ({describe_value(got)}); expected {describe_value(expected)}"
+            _("{context}: got NaN ({got}); expected {expected}").format(
+                context=context, got=describe_value(got), expected=describe_value(expected))
         )
     if not np.allclose(g, e, atol=atol, rtol=0):
-        raise Mistake(
-            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}"
-        )
+        raise Mistake(_expected_got(context, expected, got))
 
 
 def expect_same_rotation(got, expected, context, atol=1e-9):
@@ -113,8 +121,8 @@ def expect_same_rotation(got, expected, context, atol=1e-9):
     g, e = got.as_array(), _as_array(expected)
     if g.shape != np.shape(e) or not same_rotation(g, e, atol=atol):
         raise Mistake(
-            f"{context}: expected {describe_value(expected)} (or its negative), "
-            f"got {describe_value(got)}"
+            _("{context}: expected {expected} (or its negative), got {got}").format(
+                context=context, expected=describe_value(expected), got=describe_value(got))
         )
 
 
@@ -126,14 +134,12 @@ def expect_symbolic_equal(got, expected, context):
         diff = sympy.sympify(got) - sympy.sympify(expected)
     except (sympy.SympifyError, TypeError, ValueError):
         raise Mistake(
-            f"{context}: expected an expression like {describe_value(expected)}, "
-            f"got {describe_value(got)}"
+            _("{context}: expected an expression like {expected}, got {got}").format(
+                context=context, expected=describe_value(expected), got=describe_value(got))
         ) from None
     if isinstance(diff, sympy.MatrixBase):
         zero = diff.applyfunc(lambda e: sympy.simplify(sympy.expand(e))).is_zero_matrix
     else:
         zero = sympy.simplify(sympy.expand(diff)) == 0
     if not zero:
-        raise Mistake(
-            f"{context}: expected {describe_value(expected)}, got {describe_value(got)}"
-        )
+        raise Mistake(_expected_got(context, expected, got))

@@ -28,6 +28,8 @@ import re
 import textwrap
 from pathlib import Path
 
+from ..i18n import _
+
 __all__ = ["UnknownExercise", "hint", "solution", "solution_text"]
 
 NOTEBOOKS = Path(__file__).resolve().parents[3] / "notebooks"
@@ -124,7 +126,8 @@ def solution(name: str) -> None:
     ### END SOLUTION
     """
     text = solution_text(name)
-    print(textwrap.fill(f"Reference solution of {name} ({_exercise(name).prompt})", WIDTH))
+    print(textwrap.fill(_("Reference solution of {name} ({prompt})").format(
+        name=name, prompt=_(_exercise(name).prompt)), WIDTH))
     print()
     print(text)
 
@@ -139,9 +142,10 @@ def hint(name: str) -> None:
     """
     ex = _exercise(name)
     written = _hints(name).get(name)
-    print(textwrap.fill(f"Exercise {name}: {ex.prompt}", WIDTH))
+    print(textwrap.fill(_("Exercise {name}: {prompt}").format(name=name, prompt=_(ex.prompt)),
+                        WIDTH))
     if written:
-        print(textwrap.fill("Hint: " + written, WIDTH))
+        print(textwrap.fill(_("Hint: {hint}").format(hint=_(written)), WIDTH))
     else:
-        print("No hint is written for this exercise yet; re-read its section.")
-    print(f'Still stuck? solution("{name}") prints the reference solution.')
+        print(_("No hint is written for this exercise yet; re-read its section."))
+    print(_('Still stuck? solution("{name}") prints the reference solution.').format(name=name))
