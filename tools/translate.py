@@ -74,7 +74,7 @@ DISPLAY_CALLS = frozenset({
 })
 DISPLAY_KEYWORDS = frozenset({"label", "title", "xlabel", "ylabel", "description"})
 _WORD = r"[^\W\d_]{2,}"
-_PHRASE = re.compile(rf"{_WORD}[^\S\n]+\(?{_WORD}")
+_PHRASE = re.compile(rf"{_WORD}\W[^\n]*?\b{_WORD}")
 _HEADING = re.compile(r"^(#{1,6})\s+(.+?)\s*#*\s*$", re.MULTILINE)
 HEADER = {
     "Project-Id-Version": "rotations course",
@@ -385,7 +385,8 @@ def update(lang: str, selection=()) -> list[Path]:
 def _fields_of_literal(text: str) -> tuple[str, list]:
     """('f' or 's', the sorted fields) of a Python string literal's source."""
     try:
-        node = ast.parse(text.strip(), mode="eval").body
+        # in parentheses: a literal written over several lines parses as one
+        node = ast.parse("(" + text.strip() + ")", mode="eval").body
     except SyntaxError as err:
         raise ValueError(f"not a Python literal ({err.msg})") from None
     if isinstance(node, ast.Constant) and isinstance(node.value, str):
@@ -494,7 +495,25 @@ def check(lang: str, selection=()) -> list[Report]:
         check_entries([polib.POEntry(msgid=m, msgstr="") for m, _ in messages],
                       _read(path), report, "package")
         reports.append(report)
+    _check_consistency(lang, selection, reports)
     return [r for r in reports if r.problems]
+
+
+def _check_consistency(lang: str, selection, reports: list[Report]) -> None:
+    """A package message is one entry at run time: two modules must translate it alike."""
+    seen: dict[str, tuple[str, Path]] = {}
+    for module in selected_modules(selection):
+        path = package_catalogue(module, lang)
+        for entry in (_read(path) or []):
+            if not entry.msgstr or entry.obsolete:
+                continue
+            first = seen.setdefault(entry.msgid, (entry.msgstr, path))
+            if first[0] != entry.msgstr:
+                report = Report(path)
+                report.add(f"inconsistent: {entry.msgid[:60]!r} is translated "
+                           f"{entry.msgstr[:60]!r} here and {first[0][:60]!r} in "
+                           f"{first[1].name}")
+                reports.append(report)
 
 
 def format_reports(reports: list[Report]) -> str:
@@ -622,7 +641,7 @@ def main(argv=None) -> int:
     parser.add_argument("--lang", default="fr", choices=LANGUAGES)
     parser.add_argument("--out", type=Path, help="build: the folder for the notebooks")
     parser.add_argument("--execute", action="store_true", help="build: execute them")
-    args = parser.parse_args(argv)
+    args = parser.parse_intermixed_args(argv)
     try:
         if args.command == "update":
             written = update(args.lang, args.notebooks)
