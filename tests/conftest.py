@@ -82,3 +82,39 @@ def chromium_browser():
     yield browser
     browser.close()
     manager.stop()
+
+
+# -- the two editions ---------------------------------------------------------
+# The English notebooks are committed; the French ones are built from them and
+# the catalogues, and executed, by `make slides LANG=fr` (tools/translate.py),
+# into build/fr/notebooks.  The deck and student-copy tests run on both.
+
+
+class Edition:
+    """One edition of the course: where its notebooks, decks and student copies are."""
+
+    def __init__(self, lang: str, notebooks: Path, decks: Path, students: Path, make: str):
+        self.lang, self.notebooks, self.decks, self.students = lang, notebooks, decks, students
+        self.make = make  # the command that builds it
+
+    def notebook(self, english: Path) -> Path:
+        """This edition's version of an English notebook (required to exist)."""
+        path = self.notebooks / english.name
+        if not path.exists():
+            skip_or_fail(f"{path.relative_to(ROOT)} is missing: run `{self.make}`")
+        return path
+
+    def __repr__(self) -> str:
+        return self.lang
+
+
+EDITIONS = [
+    Edition("en", ROOT / "notebooks", ROOT / "lecture" / "build", ROOT / "build" / "student",
+            "make slides"),
+    Edition("fr", ROOT / "build" / "fr" / "notebooks", ROOT / "lecture" / "build" / "fr",
+            ROOT / "build" / "student-fr", "make slides LANG=fr"),
+]
+COURSE_NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb"))
+#: (edition, English notebook) for every deck, with ids like ``fr-03-complex-numbers``.
+EDITION_NOTEBOOKS = [pytest.param(e, nb, id=f"{e.lang}-{nb.stem}")
+                     for e in EDITIONS for nb in COURSE_NOTEBOOKS]

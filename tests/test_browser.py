@@ -35,7 +35,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from conftest import skip_or_fail
+from conftest import EDITION_NOTEBOOKS, skip_or_fail
 
 import build_slides
 import slide_heights
@@ -157,10 +157,12 @@ def screenshots():
     return SCREENSHOTS
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, screenshots):
-    deck = fresh_deck(notebook)
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_deck_renders_offline_with_typeset_math(edition, english, chromium_browser, screenshots):
+    notebook = edition.notebook(english)
+    deck = fresh_deck(notebook, edition)
     nb = nbformat.read(notebook, as_version=4)
+    shot = f"{edition.lang}-{notebook.stem}"
     view = DeckPage(chromium_browser, deck)
     try:
         page = view.page
@@ -189,19 +191,19 @@ def test_deck_renders_offline_with_typeset_math(notebook, chromium_browser, scre
             assert "loaded" in fonts, f"{deck.name}: MathJax's fonts did not load: {fonts}"
 
         view.show(0, 0)
-        page.screenshot(path=str(screenshots / f"{notebook.stem}-title.png"))
+        page.screenshot(path=str(screenshots / f"{shot}-title.png"))
         first_math = page.evaluate(MATH_SLIDE_JS)
         if markdown_has_math(nb):
             assert first_math is not None, f"{deck.name}: no slide shows typeset math"
         if first_math is not None:
             h, v, fragments = first_math
             view.show(h, v, fragments - 1 if fragments else None)
-            page.screenshot(path=str(screenshots / f"{notebook.stem}-math.png"))
+            page.screenshot(path=str(screenshots / f"{shot}-math.png"))
 
         exercise = page.evaluate(EXERCISE_SLIDE_JS)
         if exercise is not None:
             view.show(*exercise)
-            page.screenshot(path=str(screenshots / f"{notebook.stem}-exercise.png"))
+            page.screenshot(path=str(screenshots / f"{shot}-exercise.png"))
 
         assert not view.remote, f"{deck.name} asked the network for {view.remote}"
         assert not view.problems, f"{deck.name}: {view.problems}"
@@ -223,23 +225,25 @@ EXERCISE_SLIDE_JS = """
 """
 
 
-def fresh_deck(notebook: Path) -> Path:
-    deck = BUILD / build_slides.deck_name(notebook)
+def fresh_deck(notebook: Path, edition=None) -> Path:
+    folder, make = (edition.decks, edition.make) if edition else (BUILD, "make slides")
+    deck = folder / build_slides.deck_name(notebook)
     if not deck.exists() or deck.stat().st_mtime < notebook.stat().st_mtime:
-        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `make slides`")
+        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `{make}`")
     return deck
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_every_slide_fits_in_the_deck_height(notebook, chromium_browser):
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_every_slide_fits_in_the_deck_height(edition, english, chromium_browser):
     """No slide is cut at the bottom: content height <= reveal's height (+ a few px)."""
-    deck = fresh_deck(notebook)
+    notebook = edition.notebook(english)
+    deck = fresh_deck(notebook, edition)
     slides = slide_heights.measure_deck(chromium_browser, deck)
     assert slides, f"{deck.name}: no slide measured"
     tall = [s for s in slides if s.too_tall()]
     assert not tall, (
         f"{len(tall)} slide(s) of {deck.name} taller than {tall[0].limit} px "
-        f"(split them; `python tools/slide_heights.py notebooks/{notebook.name}`):\n"
+        f"(split them; `python tools/slide_heights.py {notebook.relative_to(ROOT)}`):\n"
         + "\n".join(s.line() for s in tall)
     )
 
@@ -478,6 +482,9 @@ def jupyterlab(tmp_path_factory):
     yield from serve_jupyterlab(base, work)
 
 
+# A slider's handle: ipywidgets 7 draws it with jQuery UI, 8 with noUiSlider.
+SLIDER_HANDLE = ".ui-slider-handle, .noUi-handle"
+
 # Every code cell of the open notebook: its tags and the types of its outputs.
 CELLS_JS = """
 () => {
@@ -500,6 +507,38 @@ CELLS_JS = """
 """
 
 
+def open_and_run_all(page, url: str, token: str, name: str) -> None:
+    """Open notebook ``name`` in JupyterLab and run all its cells; wait until the kernel is idle."""
+    page.goto(f"{url}/lab/tree/{name}?token={token}")
+    page.wait_for_function(
+        "() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
+        " && window.jupyterapp.shell.currentWidget.sessionContext"
+        " && window.jupyterapp.shell.currentWidget.sessionContext.session"
+        " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel",
+        timeout=90_000,
+    )
+    page.evaluate(
+        "() => window.jupyterapp.shell.currentWidget.sessionContext.ready"
+    )
+    page.evaluate(
+        "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
+    )
+    page.wait_for_function(
+        """() => {
+          const p = window.jupyterapp.shell.currentWidget;
+          const cells = p.content.model.cells;
+          let pending = false;
+          for (let i = 0; i < cells.length; i++) {
+            const c = cells.get(i);
+            if (c.type === 'code' && c.sharedModel.getSource().trim()
+                && c.executionCount === null) pending = true;
+          }
+          return !pending && p.sessionContext.session.kernel.status === 'idle';
+        }""",
+        timeout=180_000, polling=500,
+    )
+
+
 def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_browser,
                                                            screenshots):
     url, token, work = jupyterlab
@@ -508,34 +547,7 @@ def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_br
     problems = []
     page.on("pageerror", lambda err: problems.append(f"page error: {err}"))
     try:
-        page.goto(f"{url}/lab/tree/{EULER}?token={token}")
-        page.wait_for_function(
-            "() => window.jupyterapp && window.jupyterapp.shell.currentWidget"
-            " && window.jupyterapp.shell.currentWidget.sessionContext"
-            " && window.jupyterapp.shell.currentWidget.sessionContext.session"
-            " && window.jupyterapp.shell.currentWidget.sessionContext.session.kernel",
-            timeout=90_000,
-        )
-        page.evaluate(
-            "() => window.jupyterapp.shell.currentWidget.sessionContext.ready"
-        )
-        page.evaluate(
-            "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
-        )
-        page.wait_for_function(
-            """() => {
-              const p = window.jupyterapp.shell.currentWidget;
-              const cells = p.content.model.cells;
-              let pending = false;
-              for (let i = 0; i < cells.length; i++) {
-                const c = cells.get(i);
-                if (c.type === 'code' && c.sharedModel.getSource().trim()
-                    && c.executionCount === null) pending = true;
-              }
-              return !pending && p.sessionContext.session.kernel.status === 'idle';
-            }""",
-            timeout=180_000, polling=500,
-        )
+        open_and_run_all(page, url, token, EULER)
         cells = page.evaluate(CELLS_JS)
         errors = [
             (i, o[1]) for i, c in enumerate(cells) for o in c["outputs"]
@@ -552,7 +564,7 @@ def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_br
         image.wait_for(timeout=30_000)
         before = image.get_attribute("src")
         page.screenshot(path=str(screenshots / "jupyterlab-01-widget-before.png"))
-        handle = widget.locator(".noUi-handle").first
+        handle = widget.locator(SLIDER_HANDLE).first
         handle.focus()
         for _ in range(8):
             handle.press("ArrowRight")
@@ -573,6 +585,87 @@ def test_jupyterlab_runs_01_and_the_euler_widget_redraws(jupyterlab, chromium_br
             ".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']"
         )
         assert widget_errors.count() == 0, widget_errors.first.inner_text()
+        assert not problems, problems
+    finally:
+        context.close()
+
+
+# -- RISE: the live slideshow (jupyterlab-rise) --------------------------------
+
+# The RISE cell of the Euler widget: on the slide shown, and not a hidden fragment.
+WIDGET_SHOWN_JS = """
+(index) => {
+  const cell = document.querySelectorAll('.jp-Cell')[index];
+  if (!cell) return false;
+  const slide = cell.closest('section');
+  const fragment = cell.closest('.fragment');
+  return slide.classList.contains('present')
+      && (!fragment || fragment.classList.contains('visible'));
+}
+"""
+
+
+def test_rise_slideshow_of_01_moves_the_euler_widget(jupyterlab, chromium_browser, screenshots):
+    """01 as a live RISE slideshow: go to the widget's slide, run it, drag a slider."""
+    url, token, work = jupyterlab
+    source = nbformat.read(ROOT / "notebooks" / EULER, as_version=4)
+    index = next(i for i, c in enumerate(source.cells)
+                 if c.cell_type == "code" and "widgets.interact(" in c.source
+                 and "yaw_deg" in c.source)
+    context = chromium_browser.new_context(viewport=VIEWPORT)
+    page = context.new_page()
+    try:
+        open_and_run_all(page, url, token, EULER)
+        # The lecturer selects a cell a little before the widget and starts RISE
+        # (its toolbar button, the command RISE:slideshow): a new tab.
+        start = max(0, index - 6)
+        page.evaluate(f"() => {{ window.jupyterapp.shell.currentWidget.content"
+                      f".activeCellIndex = {start}; }}")
+        with context.expect_page(timeout=60_000) as opened:
+            page.evaluate("() => window.jupyterapp.commands.execute('RISE:slideshow')")
+        rise = opened.value
+        problems = []
+        rise.on("pageerror", lambda err: problems.append(f"page error: {err}"))
+        rise.wait_for_selector(".reveal .slides section.present", timeout=90_000)
+        assert f"/rise/{EULER}" in rise.url
+        for _ in range(30):  # next slide / fragment, as the lecturer's Space bar does
+            if rise.evaluate(WIDGET_SHOWN_JS, index):
+                break
+            rise.keyboard.press("Space")
+            rise.wait_for_timeout(300)
+        assert rise.evaluate(WIDGET_SHOWN_JS, index), "the widget's slide was never shown"
+        cell = rise.locator(".jp-Cell").nth(index)
+        cell.locator(".jp-InputArea-editor").click()
+        rise.keyboard.press("Control+Enter")  # run it in place (Shift+Enter moves on)
+        widget = cell.locator(".widget-interact")
+        image = widget.locator("img").first
+        image.wait_for(timeout=90_000)
+        rise.wait_for_timeout(1000)
+        before = image.get_attribute("src")
+        rise.screenshot(path=str(screenshots / "rise-01-widget-before.png"))
+        # Drag the yaw slider (a key press would also turn reveal's page).
+        handle = widget.locator(SLIDER_HANDLE).first
+        box = handle.bounding_box()
+        middle = box["y"] + box["height"] / 2
+        rise.mouse.move(box["x"] + box["width"] / 2, middle)
+        rise.mouse.down()
+        rise.mouse.move(box["x"] + 60, middle, steps=6)
+        rise.mouse.up()
+        after, deadline = before, time.monotonic() + 60
+        while after == before and time.monotonic() < deadline:
+            rise.wait_for_timeout(250)
+            after = widget.locator("img").first.get_attribute("src")
+        assert after != before, "the figure did not change when the slider moved in RISE"
+        assert widget.locator(".widget-readout").first.inner_text().strip() != "-25"
+        settled, last = 0, after
+        while settled < 4 and time.monotonic() < deadline + 30:  # the last frame drawn
+            rise.wait_for_timeout(500)
+            now = widget.locator("img").first.get_attribute("src")
+            settled, last = (settled + 1, last) if now == last else (0, now)
+        rise.screenshot(path=str(screenshots / "rise-01-widget-after.png"))
+        assert rise.evaluate(WIDGET_SHOWN_JS, index), "the slideshow left the widget's slide"
+        assert cell.locator(".jp-OutputArea-output[data-mime-type="
+                            "'application/vnd.jupyter.stderr']").count() == 0
         assert not problems, problems
     finally:
         context.close()

@@ -8,6 +8,7 @@ decks are in test_browser.py.
 
 from __future__ import annotations
 
+import html
 import json
 import re
 from html.parser import HTMLParser
@@ -16,7 +17,7 @@ from urllib.parse import unquote, urlsplit
 
 import nbformat
 import pytest
-from conftest import skip_or_fail
+from conftest import EDITION_NOTEBOOKS, EDITIONS, skip_or_fail
 
 import build_slides
 import student_copies
@@ -30,10 +31,13 @@ def deck_path(notebook: Path) -> Path:
     return BUILD / build_slides.deck_name(notebook)
 
 
-def require_deck(notebook: Path) -> Path:
-    path = deck_path(notebook)
+def require_deck(notebook: Path, edition=None) -> Path:
+    """The built deck of ``notebook`` (in ``edition``'s folder), fresher than its notebook."""
+    folder = edition.decks if edition else BUILD
+    path = folder / build_slides.deck_name(notebook)
+    make = edition.make if edition else "make slides"
     if not path.exists() or path.stat().st_mtime < notebook.stat().st_mtime:
-        skip_or_fail(f"{path.name} is missing or older than {notebook.name}: run `make slides`")
+        skip_or_fail(f"{path.name} is missing or older than {notebook.name}: run `{make}`")
     return path
 
 
@@ -105,7 +109,7 @@ def solution_lines(nb) -> list[str]:
 
 
 # A check's verdict on a right answer: "✔ 00-jk-product: correct!".
-VERDICT_CORRECT = re.compile(r"✔ \d\d-[a-z0-9-]+: correct")
+VERDICT_CORRECT = re.compile(r"✔ \d\d-[a-z0-9-]+ ?: correct")  # English or French
 
 
 # -- the build tool itself (no build needed) --------------------------------
@@ -342,9 +346,9 @@ def test_the_pinned_javascript_has_the_versions_the_template_needs():
 # -- the built decks (make slides) -------------------------------------------
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_every_deck_is_offline(notebook):
-    deck = require_deck(notebook)
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_every_deck_is_offline(edition, english):
+    deck = require_deck(edition.notebook(english), edition)
     text = deck.read_text(encoding="utf-8")
     remote = build_slides.remote_resources(text)
     assert not remote, f"{deck.name} loads from the network: {remote[:3]}"
@@ -353,23 +357,25 @@ def test_every_deck_is_offline(notebook):
         assert not parts.scheme or parts.scheme == "data", f"{deck.name} loads {ref}"
         if parts.scheme == "data":
             continue
-        target = BUILD / unquote(parts.path)
-        assert target.exists(), f"{deck.name} loads {ref}, which is not in {BUILD.name}/"
+        target = edition.decks / unquote(parts.path)
+        assert target.exists(), f"{deck.name} loads {ref}, which is not in its folder"
 
 
-def test_the_local_style_sheets_fetch_nothing_remote():
-    if not (BUILD / "lib").exists():
-        skip_or_fail("lecture/build/lib is missing: run `make slides`")
-    for css in (BUILD / "lib").rglob("*.css"):
+@pytest.mark.parametrize("edition", EDITIONS, ids=repr)
+def test_the_local_style_sheets_fetch_nothing_remote(edition):
+    if not (edition.decks / "lib").exists():
+        skip_or_fail(f"{edition.decks.relative_to(ROOT)}/lib is missing: run `{edition.make}`")
+    for css in (edition.decks / "lib").rglob("*.css"):
         assert build_slides.remote_resources(css.read_text(encoding="utf-8")) == [], css.name
         for ref in re.findall(r"url\(\s*['\"]?([^'\")]+)", css.read_text(encoding="utf-8")):
             if not ref.startswith("data:"):
                 assert (css.parent / ref.split("?")[0].split("#")[0]).exists(), (css.name, ref)
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_deck_has_speaker_notes_and_no_widget_left(notebook):
-    deck = require_deck(notebook)
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_deck_has_speaker_notes_and_no_widget_left(edition, english):
+    notebook = edition.notebook(english)
+    deck = require_deck(notebook, edition)
     text = deck.read_text(encoding="utf-8")
     nb = nbformat.read(notebook, as_version=4)
     notes = [c for c in nb.cells if c.metadata.get("slideshow", {}).get("slide_type") == "notes"]
@@ -389,10 +395,11 @@ def test_deck_has_speaker_notes_and_no_widget_left(notebook):
     assert text.count("data:image/png;base64,") >= len(pngs)
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_no_solution_in_any_deck(notebook):
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_no_solution_in_any_deck(edition, english):
     """The decks show the exercises' stubs: the solutions are in the notebooks only."""
-    deck = require_deck(notebook)
+    notebook = edition.notebook(english)
+    deck = require_deck(notebook, edition)
     text = page_text(deck.read_text(encoding="utf-8"))
     nb = nbformat.read(notebook, as_version=4)
     leaked = [line for line in solution_lines(nb) if line in text]
@@ -403,9 +410,9 @@ def test_no_solution_in_any_deck(notebook):
         assert student_copies.BEGIN in text, f"{deck.name} shows no exercise stub"
 
 
-@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.stem)
-def test_deck_links_lead_to_decks_not_notebooks(notebook):
-    deck = require_deck(notebook)
+@pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
+def test_deck_links_lead_to_decks_not_notebooks(edition, english):
+    deck = require_deck(edition.notebook(english), edition)
     for href in resources(deck).links:
         parts = urlsplit(href)
         if parts.scheme or href.startswith("#") or not parts.path:
@@ -415,20 +422,29 @@ def test_deck_links_lead_to_decks_not_notebooks(notebook):
         if name.endswith(build_slides.DECK_SUFFIX):
             source = ROOT / "notebooks" / (name[: -len(build_slides.DECK_SUFFIX)] + ".ipynb")
             if source.exists():
-                assert (BUILD / name).exists(), f"{deck.name} links to {href}: no such deck"
+                assert (deck.parent / Path(unquote(parts.path))).exists(), \
+                    f"{deck.name} links to {href}: no such deck"
 
 
-def test_index_links_every_deck_in_course_order():
-    index = BUILD / "index.html"
+@pytest.mark.parametrize("edition", EDITIONS, ids=repr)
+def test_index_links_every_deck_in_course_order(edition):
+    index = edition.decks / "index.html"
     if not index.exists():
-        skip_or_fail("lecture/build/index.html is missing: run `make slides`")
-    links = resources(index).links
+        skip_or_fail(f"{index.relative_to(ROOT)} is missing: run `{edition.make}`")
+    links = [link for link in resources(index).links if link.endswith(build_slides.DECK_SUFFIX)]
     expected = [build_slides.deck_name(nb) for nb in NOTEBOOKS]
-    assert links == expected, "run `make slides` to rebuild the index"
-    assert build_slides.remote_resources(index.read_text(encoding="utf-8")) == []
-    for notebook in NOTEBOOKS:
-        title = build_slides.notebook_title(nbformat.read(notebook, as_version=4))
-        assert title and title in index.read_text(encoding="utf-8")
+    assert links == expected, f"run `{edition.make}` to rebuild the index"
+    text = index.read_text(encoding="utf-8")
+    assert build_slides.remote_resources(text) == []
+    assert f'<html lang="{edition.lang}">' in text
+    for english in NOTEBOOKS:
+        title = build_slides.notebook_title(
+            nbformat.read(edition.notebook(english), as_version=4))
+        assert title and html.escape(title) in text
+    # each index leads to the other edition's
+    other = "fr/index.html" if edition.lang == "en" else "../index.html"
+    if edition.lang == "fr" or (ROOT / "lecture" / "build" / "fr" / "index.html").exists():
+        assert other in resources(index).links
 
 
 # -- the README's gallery (make gallery) -------------------------------------

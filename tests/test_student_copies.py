@@ -17,6 +17,7 @@ import re
 
 import nbformat
 import pytest
+from conftest import EDITION_NOTEBOOKS
 
 import student_copies as sc
 
@@ -178,16 +179,22 @@ def stdout(cell) -> str:
     return "".join(o.get("text", "") for o in cell.outputs if o.output_type == "stream")
 
 
-@pytest.fixture(scope="module", params=NOTEBOOKS, ids=lambda p: p.stem)
+# What a check prints, in each edition (the French as a French learner reads it).
+NOT_ANSWERED = {"en": "✘ {name}: not answered yet", "fr": "✘ {name} : pas encore de réponse"}
+CORRECT = {"en": "✔ {name}: correct!", "fr": "✔ {name} : correct !"}
+
+
+@pytest.fixture(scope="module", params=EDITION_NOTEBOOKS)
 def copies(request):
-    """(original, student copy) of one notebook."""
-    path = request.param
+    """(path, original, student copy, language) of one notebook of one edition."""
+    edition, english = request.param
+    path = edition.notebook(english)
     original = nbformat.read(path, as_version=4)
-    return path, original, sc.student_copy(original, path.name)
+    return path, original, sc.student_copy(original, path.name), edition.lang
 
 
 def test_copy_has_stubs_no_solution_and_no_output(copies):
-    path, original, student = copies
+    path, original, student, _ = copies
     indices = solution_cells(original)
     assert indices, f"{path.name} has no solution cell"
     assert solution_cells(student) == indices
@@ -207,7 +214,7 @@ def test_copy_has_stubs_no_solution_and_no_output(copies):
 def test_copy_runs_top_to_bottom_and_solutions_put_back_pass(copies, tmp_path):
     from kernel_runner import run as run_notebook
 
-    path, original, student = copies
+    path, original, student, lang = copies
     run = copy.deepcopy(student)
     run.cells = []
     checks_after = {next_code_cell(student, i): i for i in solution_cells(student)}
@@ -226,15 +233,16 @@ def test_copy_runs_top_to_bottom_and_solutions_put_back_pass(copies, tmp_path):
         run.cells.append(tagged(student.cells[i], "stub-again"))
     (tmp_path / "matplotlibrc").write_text((sc.NOTEBOOKS / "matplotlibrc").read_text())
     # CellError or NotebookTimeout, naming the notebook and the cell, if any cell fails
-    run = run_notebook(run, cwd=tmp_path, name=f"student copy of {path.name}").notebook
+    run = run_notebook(run, cwd=tmp_path, name=f"student copy of {path.name} ({lang})").notebook
     verdicts = [(c.metadata[ROLE], c.metadata[ROLE + "-name"], stdout(c))
                 for c in run.cells if c.metadata.get(ROLE, "").endswith("check")]
     assert len(verdicts) == 2 * len(checks_after)
     for role, name, out in verdicts:
         if role == "stub-check":
-            assert f"✘ {name}: not answered yet" in out, f"{path.name}: {out!r}"
+            assert NOT_ANSWERED[lang].format(name=name) in out, f"{path.name}: {out!r}"
         else:
-            assert f"✔ {name}: correct!" in out, f"{path.name}, solution put back: {out!r}"
+            assert CORRECT[lang].format(name=name) in out, \
+                f"{path.name} ({lang}), solution put back: {out!r}"
 
 
 def test_check_submissions_lists_each_exercise_verdict(tmp_path, capsys):

@@ -374,7 +374,7 @@ def make_exporter():
     return SlidesExporter(config=config)
 
 
-def build_deck(notebook: Path, out: Path, exporter=None) -> Path:
+def build_deck(notebook: Path, out: Path, exporter=None, lang: str = "en") -> Path:
     """Write the deck of one notebook into ``out``; return its path."""
     exporter = exporter or make_exporter()
     nb = prepare(nbformat.read(notebook, as_version=4), notebook.name)
@@ -384,17 +384,19 @@ def build_deck(notebook: Path, out: Path, exporter=None) -> Path:
         raise BuildError(
             f"{notebook.name}: the deck would load from the network: " + "; ".join(remote[:5])
         )
+    if lang != "en":
+        body = re.sub(r"<html lang=\"\w+\">", f'<html lang="{lang}">', body, count=1)
     path = out / deck_name(notebook)
     path.write_text(body, encoding="utf-8")
     return path
 
 
 INDEX_TEMPLATE = """<!DOCTYPE html>
-<html lang="en">
+<html lang="{lang}">
 <head>
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
-<title>3-D rotations: the lecture decks</title>
+<title>{title}</title>
 <style>
 body {{ font-family: "Source Sans Pro", Helvetica, Arial, sans-serif; max-width: 46em;
        margin: 2em auto; padding: 0 1em; color: #222; line-height: 1.45; }}
@@ -410,23 +412,48 @@ kbd {{ border: 1px solid #bbb; border-radius: 3px; padding: 0 0.3em; font-size: 
 </style>
 </head>
 <body>
-<h1>3-D rotations, from complex numbers to quaternions</h1>
-<p>The lecture decks, in course order. Each deck is a notebook of the course
-shown as slides; the notebooks themselves run in JupyterLab.</p>
+<h1>{heading}</h1>
+<p>{intro}</p>
 <ol class="decks">
 {items}
 </ol>
-<p class="keys">In a deck: <kbd>&rarr;</kbd>/<kbd>Space</kbd> next,
-<kbd>&larr;</kbd> previous, <kbd>S</kbd> speaker view with the notes,
-<kbd>F</kbd> full screen, <kbd>Esc</kbd> overview of the slides.
-To print a deck or save it as PDF, open it with <code>?print-pdf</code>
-after its file name and print.</p>
+<p class="keys">{keys}</p>
+<p class="other">{other}</p>
 </body>
 </html>
 """
 
 
-def build_index(out: Path, notebooks: list[Path]) -> Path:
+# The index's words in each edition (the decks' own text comes from the notebooks).
+INDEX_WORDS = {
+    "en": {
+        "title": "3-D rotations: the lecture decks",
+        "heading": "3-D rotations, from complex numbers to quaternions",
+        "intro": "The lecture decks, in course order. Each deck is a notebook of the course "
+                 "shown as slides; the notebooks themselves run in JupyterLab.",
+        "keys": "In a deck: <kbd>&rarr;</kbd>/<kbd>Space</kbd> next, <kbd>&larr;</kbd> "
+                "previous, <kbd>S</kbd> speaker view with the notes, <kbd>F</kbd> full "
+                "screen, <kbd>Esc</kbd> overview of the slides. To print a deck or save it "
+                "as PDF, open it with <code>?print-pdf</code> after its file name and print.",
+        "other": '<a href="fr/index.html" hreflang="fr">Version française</a>',
+    },
+    "fr": {
+        "title": "Rotations en 3D : les diapositives du cours",
+        "heading": "Rotations en 3D, des nombres complexes aux quaternions",
+        "intro": "Les diapositives du cours, dans l’ordre. Chaque présentation est un "
+                 "notebook du cours montré en diapositives ; les notebooks eux-mêmes "
+                 "s’exécutent dans JupyterLab.",
+        "keys": "Dans une présentation : <kbd>&rarr;</kbd>/<kbd>Espace</kbd> suivante, "
+                "<kbd>&larr;</kbd> précédente, <kbd>S</kbd> vue de l’orateur avec les notes, "
+                "<kbd>F</kbd> plein écran, <kbd>Échap</kbd> vue d’ensemble des diapositives. "
+                "Pour imprimer une présentation ou l’enregistrer en PDF, ouvrez-la avec "
+                "<code>?print-pdf</code> après le nom du fichier, puis imprimez.",
+        "other": '<a href="../index.html" hreflang="en">English edition</a>',
+    },
+}
+
+
+def build_index(out: Path, notebooks: list[Path], lang: str = "en") -> Path:
     """Write ``out/index.html`` linking the decks that exist, in course order."""
     items = []
     for notebook in notebooks:
@@ -440,12 +467,22 @@ def build_index(out: Path, notebooks: list[Path]) -> Path:
             f'<a href="{html.escape(deck.name)}">{html.escape(title)}</a></li>'
         )
     path = out / "index.html"
-    path.write_text(INDEX_TEMPLATE.format(items="\n".join(items)), encoding="utf-8")
+    words = INDEX_WORDS[lang]
+    if lang == "en" and not (out / "fr" / "index.html").exists():
+        words = {**words, "other": ""}
+    path.write_text(INDEX_TEMPLATE.format(items="\n".join(items), lang=lang, **words),
+                    encoding="utf-8")
     return path
 
 
-def build(notebooks=None, out: Path = OUT, node_modules: Path = NODE_MODULES) -> list[Path]:
-    """Build the decks of ``notebooks`` (default: all) and the index into ``out``."""
+def build(notebooks=None, out: Path = OUT, node_modules: Path = NODE_MODULES,
+          lang: str = "en") -> list[Path]:
+    """Build the decks of ``notebooks`` (default: all) and the index into ``out``.
+
+    The index lists every notebook of the folder the notebooks come from
+    (``notebooks/``, or ``build/fr/notebooks`` for the French edition) whose
+    deck exists; ``lang`` is the language of its words.
+    """
     check_node_modules(node_modules)
     notebooks = [Path(p) for p in notebooks] if notebooks else notebook_paths()
     if not notebooks:
@@ -453,9 +490,10 @@ def build(notebooks=None, out: Path = OUT, node_modules: Path = NODE_MODULES) ->
     out.mkdir(parents=True, exist_ok=True)
     copy_assets(out, node_modules)
     exporter = make_exporter()
-    decks = [build_deck(nb, out, exporter) for nb in notebooks]
-    build_index(out, sorted(set(notebook_paths()) | {p.resolve() for p in notebooks},
-                            key=lambda p: p.name))
+    decks = [build_deck(nb, out, exporter, lang) for nb in notebooks]
+    folder = notebooks[0].resolve().parent
+    build_index(out, sorted(set(folder.glob("[0-9][0-9]-*.ipynb"))
+                            | {p.resolve() for p in notebooks}, key=lambda p: p.name), lang)
     return decks
 
 
@@ -465,9 +503,19 @@ def main(argv=None) -> int:
                         help="notebooks to turn into decks (default: all in notebooks/)")
     parser.add_argument("--out", type=Path, default=OUT,
                         help="output folder (default: lecture/build)")
+    parser.add_argument("--lang", default="en", choices=sorted(INDEX_WORDS),
+                        help="the edition: the index's language and the decks' lang attribute "
+                             "(the French notebooks come from tools/translate.py)")
+    parser.add_argument("--index-only", action="store_true",
+                        help="rewrite only the index of the decks already in --out")
     args = parser.parse_args(argv)
+    if args.index_only:
+        out = args.out.resolve()
+        notebooks = args.notebooks or notebook_paths()
+        print(build_index(out, sorted(Path(p).resolve() for p in notebooks), args.lang))
+        return 0
     try:
-        decks = build(args.notebooks, args.out.resolve())
+        decks = build(args.notebooks, args.out.resolve(), lang=args.lang)
     except BuildError as err:
         print(f"build_slides: {err}", file=sys.stderr)
         return 1

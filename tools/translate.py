@@ -469,7 +469,11 @@ def check_entries(template: list[polib.POEntry], po: polib.POFile | None, report
             report.add(f"invalid: {where}: the translation has the fields "
                        f"{sorted(_format_fields(entry.msgstr))}, the English "
                        f"{sorted(_format_fields(entry.msgid))}")
+    stale_contexts = {e.msgctxt for e in template
+                      if e.msgctxt and not e.msgctxt.endswith(f" {CODE}")}
     for entry in po:
+        if entry.msgctxt in stale_contexts:
+            continue  # reported above: the same cell, changed
         if not entry.obsolete and _key(entry) not in wanted:
             what = entry.comment or entry.msgid[:60]
             report.add(f"obsolete: {what!r} (id {entry.msgctxt}) is no longer in the "
@@ -519,7 +523,11 @@ def _check_consistency(lang: str, selection, reports: list[Report]) -> None:
 def format_reports(reports: list[Report]) -> str:
     lines = []
     for report in reports:
-        lines.append(f"{report.catalogue.relative_to(ROOT)}: {len(report.problems)} problem(s)")
+        try:
+            where = report.catalogue.relative_to(ROOT)
+        except ValueError:
+            where = report.catalogue
+        lines.append(f"{where}: {len(report.problems)} problem(s)")
         lines.extend(f"  - {p}" for p in report.problems)
     return "\n".join(lines)
 
@@ -597,8 +605,10 @@ def translate_notebook(notebook: Path, lang: str, anchors: dict[str, dict[str, s
     return nb
 
 
-def build(lang: str, out: Path, notebooks=(), execute: bool = False) -> list[Path]:
+def build(lang: str, out: Path, notebooks=(), execute: bool = False, jobs: int = 1) -> list[Path]:
     """Write the notebooks in ``lang`` into ``out`` (executed if asked); return their paths.
+
+    ``jobs`` notebooks are executed at a time (each in its own kernel).
 
     Raises
     ------
@@ -617,8 +627,11 @@ def build(lang: str, out: Path, notebooks=(), execute: bool = False) -> list[Pat
                                   _read(notebook_catalogue(p, lang)))
                for p in notebook_paths()}
     out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for path in paths:
+    rc = NOTEBOOKS / "matplotlibrc"
+    if rc.exists():
+        (out / rc.name).write_bytes(rc.read_bytes())
+
+    def one(path: Path) -> Path:
         nb = translate_notebook(path, lang, anchors)
         if execute:
             from kernel_runner import run
@@ -628,8 +641,14 @@ def build(lang: str, out: Path, notebooks=(), execute: bool = False) -> list[Pat
             print(f"{path.name} ({lang}) executed in {result.seconds:.1f} s", flush=True)
         target = out / path.name
         nbformat.write(nb, target)
-        written.append(target)
-    return written
+        return target
+
+    if jobs > 1 and len(paths) > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(jobs) as pool:
+            return list(pool.map(one, paths))
+    return [one(path) for path in paths]
 
 
 def main(argv=None) -> int:
@@ -641,6 +660,7 @@ def main(argv=None) -> int:
     parser.add_argument("--lang", default="fr", choices=LANGUAGES)
     parser.add_argument("--out", type=Path, help="build: the folder for the notebooks")
     parser.add_argument("--execute", action="store_true", help="build: execute them")
+    parser.add_argument("--jobs", type=int, default=1, help="build: kernels at a time")
     args = parser.parse_intermixed_args(argv)
     try:
         if args.command == "update":
@@ -659,11 +679,17 @@ def main(argv=None) -> int:
         else:
             if args.out is None:
                 parser.error("build needs --out DIR")
-            for path in build(args.lang, args.out, args.notebooks, execute=args.execute):
-                print(path)
+            built = build(args.lang, args.out, args.notebooks, execute=args.execute,
+                          jobs=args.jobs)
+            print(f"{len(built)} {args.lang} notebook(s) in {args.out}")
     except TranslationError as err:
         print(f"translate: {err}", file=sys.stderr)
         return 1
+    except Exception as err:  # a French notebook failed to run: kernel_runner names the cell
+        if type(err).__name__ in ("CellError", "NotebookTimeout", "NotebookFailed"):
+            print(f"translate: {err}", file=sys.stderr)
+            return 1
+        raise
     return 0
 
 

@@ -43,6 +43,13 @@ from student_copies import NOTEBOOKS, StubError, notebook_paths, student_copy
 
 ROOT = Path(__file__).resolve().parent.parent
 WORKSPACE = ROOT / "workspace"
+#: Each edition: the notebooks its copies are made from, and its workspace.
+#: The French notebooks are built and executed by tools/translate.py
+#: (``make lab LANG=fr`` does it first).
+EDITIONS = {
+    "en": (NOTEBOOKS, WORKSPACE),
+    "fr": (ROOT / "build" / "fr" / "notebooks", WORKSPACE / "fr"),
+}
 META = "rotations_workspace"  # the notebook metadata key of a workspace copy
 REFRESH_HINT = "make refresh NB={stem}"
 
@@ -61,11 +68,15 @@ def source_hash(nb) -> str:
     return hashlib.sha256(json.dumps(cells, ensure_ascii=False).encode()).hexdigest()
 
 
-def learner_copy(nb, name: str, today: datetime.date | None = None):
+def learner_copy(nb, name: str, today: datetime.date | None = None, source: Path = NOTEBOOKS):
     """The workspace version of a notebook node: stubs, no verdicts, other outputs kept."""
     copy = student_copy(nb, name, keep_outputs=True)
+    try:
+        where = (source / name).relative_to(ROOT).as_posix()
+    except ValueError:
+        where = name
     copy.metadata[META] = {
-        "source": f"notebooks/{name}",
+        "source": where,
         "source_sha256": source_hash(nb),
         "copied": (today or datetime.date.today()).isoformat(),
     }
@@ -91,19 +102,36 @@ def _old_name(path: Path, today: datetime.date) -> Path:
     return candidate
 
 
-def find_notebook(name: str) -> Path:
+def source_notebooks(source: Path = NOTEBOOKS) -> list[Path]:
+    """The notebooks of an edition's folder, in course order."""
+    if source == NOTEBOOKS:
+        return notebook_paths()
+    paths = sorted(source.glob("[0-9][0-9]-*.ipynb"))
+    if not paths:
+        raise WorkspaceError(f"{source} holds no notebook: the French workspace is made from "
+                             "the French notebooks, which `make lab LANG=fr` builds first")
+    return paths
+
+
+def find_notebook(name: str, source: Path = NOTEBOOKS) -> Path:
     """The course notebook named ``name``: ``03``, ``03-complex-numbers`` or its file name."""
     stem = name.removesuffix(".ipynb")
-    matches = [p for p in notebook_paths() if p.stem == stem or p.stem.startswith(f"{stem}-")]
+    paths = source_notebooks(source)
+    matches = [p for p in paths if p.stem == stem or p.stem.startswith(f"{stem}-")]
     if not matches:
-        known = ", ".join(p.stem for p in notebook_paths())
+        known = ", ".join(p.stem for p in paths)
         raise WorkspaceError(f"no course notebook called {name!r}; the notebooks are: {known}")
     return matches[0]  # one at most: the numbers NN are unique
 
 
 def update(out: Path = WORKSPACE, today: datetime.date | None = None,
-           notary: NotebookNotary | None = None) -> tuple[list[Path], list[tuple[Path, str]]]:
-    """Add the missing copies to ``out``; return (added, [(copy, why it is out of date)])."""
+           notary: NotebookNotary | None = None,
+           source: Path = NOTEBOOKS) -> tuple[list[Path], list[tuple[Path, str]]]:
+    """Add the missing copies to ``out``; return (added, [(copy, why it is out of date)]).
+
+    ``source`` is the folder of the notebooks the copies are made from (the
+    French edition's: ``build/fr/notebooks``).
+    """
     today = today or datetime.date.today()
     notary = notary or NotebookNotary()
     out.mkdir(parents=True, exist_ok=True)
@@ -111,9 +139,9 @@ def update(out: Path = WORKSPACE, today: datetime.date | None = None,
     if rc.exists():
         shutil.copy2(rc, out / "matplotlibrc")
     added, stale = [], []
-    sources = [(path, nbformat.read(path, as_version=4)) for path in notebook_paths()]
+    sources = [(path, nbformat.read(path, as_version=4)) for path in source_notebooks(source)]
     missing = [(path, nb) for path, nb in sources if not (out / path.name).exists()]
-    copies = [(path, learner_copy(nb, path.name, today)) for path, nb in missing]
+    copies = [(path, learner_copy(nb, path.name, today, source)) for path, nb in missing]
     for path, copy in copies:  # every copy made first: nothing written if one fails
         _write(copy, out / path.name, notary)
         added.append(out / path.name)
@@ -133,7 +161,8 @@ def update(out: Path = WORKSPACE, today: datetime.date | None = None,
 
 
 def refresh(name: str, out: Path = WORKSPACE, today: datetime.date | None = None,
-            notary: NotebookNotary | None = None) -> tuple[Path, Path | None]:
+            notary: NotebookNotary | None = None,
+            source: Path = NOTEBOOKS) -> tuple[Path, Path | None]:
     """A fresh copy of one notebook; the learner's copy is renamed, never lost.
 
     Returns
@@ -142,9 +171,9 @@ def refresh(name: str, out: Path = WORKSPACE, today: datetime.date | None = None
         The fresh copy, and where the learner's copy now is (None if there was none).
     """
     today = today or datetime.date.today()
-    source = find_notebook(name)
-    copy = learner_copy(nb=nbformat.read(source, as_version=4), name=source.name, today=today)
-    target = out / source.name
+    path = find_notebook(name, source)
+    copy = learner_copy(nbformat.read(path, as_version=4), path.name, today, source)
+    target = out / path.name
     out.mkdir(parents=True, exist_ok=True)
     kept = None
     if target.exists():
@@ -163,20 +192,24 @@ def _shown(path: Path) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=WORKSPACE,
-                        help="the workspace folder (default: workspace/)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="the workspace folder (default: workspace/, workspace/fr/)")
+    parser.add_argument("--lang", default="en", choices=sorted(EDITIONS),
+                        help="the edition (fr: copies of the French notebooks, in workspace/fr)")
     parser.add_argument("--refresh", metavar="NOTEBOOK",
                         help="replace this notebook's copy by a fresh one, keeping yours "
                              "beside it (e.g. 03 or 03-complex-numbers)")
     args = parser.parse_args(argv)
+    source, default_out = EDITIONS[args.lang]
+    args.out = args.out or default_out
     try:
         if args.refresh:
-            target, kept = refresh(args.refresh, args.out)
+            target, kept = refresh(args.refresh, args.out, source=source)
             if kept:
                 print(f"your copy is now {_shown(kept)}")
             print(f"fresh copy: {_shown(target)}")
             return 0
-        added, stale = update(args.out)
+        added, stale = update(args.out, source=source)
     except (StubError, WorkspaceError) as err:
         print(f"workspace: {err}", file=sys.stderr)
         return 1
@@ -187,8 +220,11 @@ def main(argv=None) -> int:
         print(f"workspace: {_shown(args.out)} has every notebook; your files are left as they are")
     for path, why in stale:
         stem = path.stem
+        hint = REFRESH_HINT.format(stem=stem.split('-')[0])
+        if args.lang != "en":
+            hint += f" LANG={args.lang}"
         print(f"  {path.name}: {why}; for the new version (yours is kept as "
-              f"{stem}.old-DATE.ipynb): {REFRESH_HINT.format(stem=stem.split('-')[0])}")
+              f"{stem}.old-DATE.ipynb): {hint}")
     return 0
 
 
