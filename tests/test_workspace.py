@@ -290,3 +290,26 @@ def test_figures_are_stored_at_twice_their_displayed_size(name):
         shown = output.get("metadata", {}).get("image/png", {})
         assert (shown.get("width"), shown.get("height")) == (size[0] // 2, size[1] // 2), (
             f"{name}, cell {index}: {size} px shown as {shown}")
+
+
+def test_the_french_workspace_is_made_from_the_french_notebooks(tmp_path, notary):
+    from conftest import EDITIONS
+
+    french = EDITIONS[1]
+    source = french.notebook(NOTEBOOKS[3])  # skips (or fails in CI) before make slides LANG=fr
+    out = tmp_path / "workspace" / "fr"
+    added, stale = ws.update(out, DAY, notary, source=source.parent)
+    assert [p.name for p in added] == [p.name for p in NOTEBOOKS] and not stale
+    master = nbformat.read(source, as_version=4)
+    copy = nbformat.read(out / source.name, as_version=4)
+    assert copy.metadata[ws.META]["source"] == f"build/fr/notebooks/{source.name}"
+    assert copy.cells[0].source == master.cells[0].source != \
+        nbformat.read(NOTEBOOKS[3], as_version=4).cells[0].source
+    stubs = [c for c in copy.cells if c.cell_type == "code" and sc.BEGIN in c.source]
+    assert stubs and all(c.source == sc.stub_source(m.source) for c, m in zip(
+        stubs, [m for m in master.cells if m.cell_type == "code" and sc.BEGIN in m.source],
+        strict=True))
+    text = "".join(o.get("text", "") for c in copy.cells for o in c.get("outputs", []))
+    assert "correct !" not in text and "correct!" not in text
+    with pytest.raises(ws.WorkspaceError, match="LANG=fr"):
+        ws.update(tmp_path / "elsewhere", DAY, notary, source=tmp_path / "empty")

@@ -47,7 +47,7 @@ WORKSPACE = ROOT / "workspace"
 #: The French notebooks are built and executed by tools/translate.py
 #: (``make lab LANG=fr`` does it first).
 EDITIONS = {
-    "en": (NOTEBOOKS, WORKSPACE),
+    "en": (None, WORKSPACE),
     "fr": (ROOT / "build" / "fr" / "notebooks", WORKSPACE / "fr"),
 }
 META = "rotations_workspace"  # the notebook metadata key of a workspace copy
@@ -68,13 +68,15 @@ def source_hash(nb) -> str:
     return hashlib.sha256(json.dumps(cells, ensure_ascii=False).encode()).hexdigest()
 
 
-def learner_copy(nb, name: str, today: datetime.date | None = None, source: Path = NOTEBOOKS):
+def learner_copy(nb, name: str, today: datetime.date | None = None, source: Path | None = None):
     """The workspace version of a notebook node: stubs, no verdicts, other outputs kept."""
     copy = student_copy(nb, name, keep_outputs=True)
-    try:
-        where = (source / name).relative_to(ROOT).as_posix()
-    except ValueError:
-        where = name
+    where = f"notebooks/{name}"
+    if source is not None and source != NOTEBOOKS:
+        try:
+            where = (source / name).relative_to(ROOT).as_posix()
+        except ValueError:
+            where = name
     copy.metadata[META] = {
         "source": where,
         "source_sha256": source_hash(nb),
@@ -102,9 +104,9 @@ def _old_name(path: Path, today: datetime.date) -> Path:
     return candidate
 
 
-def source_notebooks(source: Path = NOTEBOOKS) -> list[Path]:
-    """The notebooks of an edition's folder, in course order."""
-    if source == NOTEBOOKS:
+def source_notebooks(source: Path | None = None) -> list[Path]:
+    """The notebooks of an edition's folder (default: the English ones), in course order."""
+    if source is None or source == NOTEBOOKS:
         return notebook_paths()
     paths = sorted(source.glob("[0-9][0-9]-*.ipynb"))
     if not paths:
@@ -113,7 +115,7 @@ def source_notebooks(source: Path = NOTEBOOKS) -> list[Path]:
     return paths
 
 
-def find_notebook(name: str, source: Path = NOTEBOOKS) -> Path:
+def find_notebook(name: str, source: Path | None = None) -> Path:
     """The course notebook named ``name``: ``03``, ``03-complex-numbers`` or its file name."""
     stem = name.removesuffix(".ipynb")
     paths = source_notebooks(source)
@@ -126,7 +128,7 @@ def find_notebook(name: str, source: Path = NOTEBOOKS) -> Path:
 
 def update(out: Path = WORKSPACE, today: datetime.date | None = None,
            notary: NotebookNotary | None = None,
-           source: Path = NOTEBOOKS) -> tuple[list[Path], list[tuple[Path, str]]]:
+           source: Path | None = None) -> tuple[list[Path], list[tuple[Path, str]]]:
     """Add the missing copies to ``out``; return (added, [(copy, why it is out of date)]).
 
     ``source`` is the folder of the notebooks the copies are made from (the
@@ -162,7 +164,7 @@ def update(out: Path = WORKSPACE, today: datetime.date | None = None,
 
 def refresh(name: str, out: Path = WORKSPACE, today: datetime.date | None = None,
             notary: NotebookNotary | None = None,
-            source: Path = NOTEBOOKS) -> tuple[Path, Path | None]:
+            source: Path | None = None) -> tuple[Path, Path | None]:
     """A fresh copy of one notebook; the learner's copy is renamed, never lost.
 
     Returns
