@@ -14,7 +14,7 @@ LOCK   := requirements-lock.txt
 
 COURSE_NOTEBOOKS := $(wildcard notebooks/[0-9][0-9]-*.ipynb)
 NODE_STAMP := lecture/node_modules/.installed
-DECKS      := lecture/build/index.html
+DECKS      := lecture/build/.built
 
 # The edition: `make slides LANG=fr`, `make lab LANG=fr`, `make student LANG=fr`.
 # Only a LANG given on make's command line chooses it: the LANG of the shell
@@ -36,7 +36,7 @@ FR_STAMP     := $(FR_NOTEBOOKS)/.executed
 FR_SOURCES   := $(COURSE_NOTEBOOKS) $(wildcard notebooks/locale/fr/*.po) tools/translate.py \
                 $(wildcard src/rotations_course/*.py src/rotations_course/*/*.py) \
                 $(wildcard src/rotations_course/locale/fr/*.po)
-FR_DECKS     := lecture/build/fr/index.html
+FR_DECKS     := lecture/build/fr/.built
 
 # Strict nbval on the committed notebooks.  A cell may run 120 s; a kernel that
 # stops answering fails its cell there (and pytest-timeout stops any test at
@@ -120,6 +120,7 @@ $(NODE_STAMP): $(STAMP) lecture/package.json lecture/package-lock.json
 $(DECKS): $(STAMP) $(NODE_STAMP) $(COURSE_NOTEBOOKS) tools/build_slides.py tools/student_copies.py \
           $(wildcard lecture/templates/*/*)
 	$(BIN)/python tools/build_slides.py
+	touch $(DECKS)
 
 $(FR_STAMP): $(STAMP) $(FR_SOURCES)
 	$(BIN)/python tools/translate.py build --execute --jobs 2 --out $(FR_NOTEBOOKS)
@@ -130,6 +131,7 @@ $(FR_DECKS): $(FR_STAMP) $(NODE_STAMP) tools/build_slides.py tools/student_copie
 	$(BIN)/python tools/build_slides.py --lang fr --out lecture/build/fr \
 	    $(FR_NOTEBOOKS)/[0-9][0-9]-*.ipynb
 	$(BIN)/python tools/build_slides.py --index-only  # the English index links to it
+	touch $(FR_DECKS)
 
 ifeq ($(EDITION),fr)
 slides: $(FR_DECKS)

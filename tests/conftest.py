@@ -118,3 +118,6 @@ COURSE_NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb"))
 #: (edition, English notebook) for every deck, with ids like ``fr-03-complex-numbers``.
 EDITION_NOTEBOOKS = [pytest.param(e, nb, id=f"{e.lang}-{nb.stem}")
                      for e in EDITIONS for nb in COURSE_NOTEBOOKS]
+#: The same pairs as plain tuples, for a parametrized fixture (with their ids).
+EDITION_PAIRS = [(e, nb) for e in EDITIONS for nb in COURSE_NOTEBOOKS]
+EDITION_IDS = [f"{e.lang}-{nb.stem}" for e, nb in EDITION_PAIRS]

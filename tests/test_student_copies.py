@@ -17,7 +17,7 @@ import re
 
 import nbformat
 import pytest
-from conftest import EDITION_NOTEBOOKS
+from conftest import EDITION_IDS, EDITION_PAIRS
 
 import student_copies as sc
 
@@ -184,7 +184,7 @@ NOT_ANSWERED = {"en": "✘ {name}: not answered yet", "fr": "✘ {name} : pas en
 CORRECT = {"en": "✔ {name}: correct!", "fr": "✔ {name} : correct !"}
 
 
-@pytest.fixture(scope="module", params=EDITION_NOTEBOOKS)
+@pytest.fixture(scope="module", params=EDITION_PAIRS, ids=EDITION_IDS)
 def copies(request):
     """(path, original, student copy, language) of one notebook of one edition."""
     edition, english = request.param

@@ -145,6 +145,18 @@ class _LiteralFinder(ast.NodeVisitor):
             else:
                 self.visit(kw.value)
 
+    def visit_List(self, node) -> None:
+        """A list of texts is shown alike: a word beside a phrase counts too (panel titles)."""
+        texts = [e for e in node.elts if isinstance(e, ast.Constant) and isinstance(e.value, str)]
+        if texts and len(texts) == len(node.elts) and any(_PHRASE.search(e.value) for e in texts):
+            self.shown += 1
+            self.generic_visit(node)
+            self.shown -= 1
+        else:
+            self.generic_visit(node)
+
+    visit_Tuple = visit_List
+
     def visit_Constant(self, node: ast.Constant) -> None:
         if isinstance(node.value, str):
             self._record(node, self.shown > 0)
