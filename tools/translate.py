@@ -338,9 +338,7 @@ def merge(template: list[polib.POEntry], old: polib.POFile | None, lang: str,
         was = exact.get(_key(new))
         if was is None and new.msgctxt in by_context:
             was = by_context[new.msgctxt]
-            if was.msgstr and "fuzzy" not in was.flags:
-                new.flags.append("fuzzy")
-            elif "fuzzy" in was.flags:
+            if was.msgstr or "fuzzy" in was.flags:  # made from another English text
                 new.flags.append("fuzzy")
             new.previous_msgid = was.previous_msgid or was.msgid
             new.msgstr = was.msgstr
