@@ -104,6 +104,16 @@ class Edition:
             skip_or_fail(f"{path.relative_to(ROOT)} is missing: run `{self.make}`")
         return path
 
+    def deck(self, notebook: Path) -> Path:
+        """The built deck of ``notebook`` in this edition, required fresher than the notebook."""
+        from build_slides import deck_name  # the slide tools only when a deck is asked for
+
+        path = self.decks / deck_name(notebook)
+        if not path.exists() or path.stat().st_mtime < notebook.stat().st_mtime:
+            skip_or_fail(f"{path.name} is missing or older than {notebook.name}: "
+                         f"run `{self.make}`")
+        return path
+
     def __repr__(self) -> str:
         return self.lang
 

@@ -160,7 +160,7 @@ def screenshots():
 @pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
 def test_deck_renders_offline_with_typeset_math(edition, english, chromium_browser, screenshots):
     notebook = edition.notebook(english)
-    deck = fresh_deck(notebook, edition)
+    deck = edition.deck(notebook)
     nb = nbformat.read(notebook, as_version=4)
     shot = f"{edition.lang}-{notebook.stem}"
     view = DeckPage(chromium_browser, deck)
@@ -225,19 +225,11 @@ EXERCISE_SLIDE_JS = """
 """
 
 
-def fresh_deck(notebook: Path, edition=None) -> Path:
-    folder, make = (edition.decks, edition.make) if edition else (BUILD, "make slides")
-    deck = folder / build_slides.deck_name(notebook)
-    if not deck.exists() or deck.stat().st_mtime < notebook.stat().st_mtime:
-        skip_or_fail(f"{deck.name} is missing or older than {notebook.name}: run `{make}`")
-    return deck
-
-
 @pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
 def test_every_slide_fits_in_the_deck_height(edition, english, chromium_browser):
     """No slide is cut at the bottom: content height <= reveal's height (+ a few px)."""
     notebook = edition.notebook(english)
-    deck = fresh_deck(notebook, edition)
+    deck = edition.deck(notebook)
     slides = slide_heights.measure_deck(chromium_browser, deck)
     assert slides, f"{deck.name}: no slide measured"
     tall = [s for s in slides if s.too_tall()]

@@ -141,11 +141,12 @@ def test_the_07_animation_plays_before_anything_runs(lab_workspace, chromium_bro
 
 def test_the_07_animation_plays_in_the_deck(chromium_browser):
     """The deck shows the same stored APNG, and it plays there too (no kernel)."""
-    from test_browser import DeckPage, fresh_deck
+    from conftest import EDITIONS
+    from test_browser import DeckPage
 
     import build_slides
 
-    view = DeckPage(chromium_browser, fresh_deck(build_slides.NOTEBOOKS / ANIMATION))
+    view = DeckPage(chromium_browser, EDITIONS[0].deck(build_slides.NOTEBOOKS / ANIMATION))
     try:
         page = view.page
         found = page.evaluate(

@@ -23,22 +23,7 @@ import build_slides
 import student_copies
 
 ROOT = Path(__file__).resolve().parent.parent
-BUILD = build_slides.OUT
 NOTEBOOKS = build_slides.notebook_paths()
-
-
-def deck_path(notebook: Path) -> Path:
-    return BUILD / build_slides.deck_name(notebook)
-
-
-def require_deck(notebook: Path, edition=None) -> Path:
-    """The built deck of ``notebook`` (in ``edition``'s folder), fresher than its notebook."""
-    folder = edition.decks if edition else BUILD
-    path = folder / build_slides.deck_name(notebook)
-    make = edition.make if edition else "make slides"
-    if not path.exists() or path.stat().st_mtime < notebook.stat().st_mtime:
-        skip_or_fail(f"{path.name} is missing or older than {notebook.name}: run `{make}`")
-    return path
 
 
 class _Resources(HTMLParser):
@@ -348,7 +333,7 @@ def test_the_pinned_javascript_has_the_versions_the_template_needs():
 
 @pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
 def test_every_deck_is_offline(edition, english):
-    deck = require_deck(edition.notebook(english), edition)
+    deck = edition.deck(edition.notebook(english))
     text = deck.read_text(encoding="utf-8")
     remote = build_slides.remote_resources(text)
     assert not remote, f"{deck.name} loads from the network: {remote[:3]}"
@@ -375,7 +360,7 @@ def test_the_local_style_sheets_fetch_nothing_remote(edition):
 @pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
 def test_deck_has_speaker_notes_and_no_widget_left(edition, english):
     notebook = edition.notebook(english)
-    deck = require_deck(notebook, edition)
+    deck = edition.deck(notebook)
     text = deck.read_text(encoding="utf-8")
     nb = nbformat.read(notebook, as_version=4)
     notes = [c for c in nb.cells if c.metadata.get("slideshow", {}).get("slide_type") == "notes"]
@@ -399,7 +384,7 @@ def test_deck_has_speaker_notes_and_no_widget_left(edition, english):
 def test_no_solution_in_any_deck(edition, english):
     """The decks show the exercises' stubs: the solutions are in the notebooks only."""
     notebook = edition.notebook(english)
-    deck = require_deck(notebook, edition)
+    deck = edition.deck(notebook)
     text = page_text(deck.read_text(encoding="utf-8"))
     nb = nbformat.read(notebook, as_version=4)
     leaked = [line for line in solution_lines(nb) if line in text]
@@ -412,7 +397,7 @@ def test_no_solution_in_any_deck(edition, english):
 
 @pytest.mark.parametrize(("edition", "english"), EDITION_NOTEBOOKS)
 def test_deck_links_lead_to_decks_not_notebooks(edition, english):
-    deck = require_deck(edition.notebook(english), edition)
+    deck = edition.deck(edition.notebook(english))
     for href in resources(deck).links:
         parts = urlsplit(href)
         if parts.scheme or href.startswith("#") or not parts.path:

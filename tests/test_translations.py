@@ -141,10 +141,7 @@ def test_the_shown_literals_of_a_cell_and_not_the_names():
 
 def test_a_translated_notebook_speaks_french_and_keeps_the_code():
     english = ROOT / "notebooks" / "09-why-quaternions.ipynb"
-    anchors = {
-        p.stem: translate.anchor_map(nbformat.read(p, as_version=4),
-                                     polib.pofile(str(translate.notebook_catalogue(p, "fr"))))
-        for p in COURSE}
+    anchors = translate.anchor_maps("fr")
     nb = translate.translate_notebook(english, "fr", anchors)
     source = nbformat.read(english, as_version=4)
     assert nb.metadata["rotations"]["language"] == "fr"

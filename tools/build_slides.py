@@ -492,7 +492,7 @@ def build(notebooks=None, out: Path = OUT, node_modules: Path = NODE_MODULES,
     exporter = make_exporter()
     decks = [build_deck(nb, out, exporter, lang) for nb in notebooks]
     folder = notebooks[0].resolve().parent
-    build_index(out, sorted(set(folder.glob("[0-9][0-9]-*.ipynb"))
+    build_index(out, sorted(set(student_copies.notebook_paths(folder))
                             | {p.resolve() for p in notebooks}, key=lambda p: p.name), lang)
     return decks
 

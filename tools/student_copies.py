@@ -258,8 +258,9 @@ def verdict_cells(nb) -> dict[int, list[str]]:
     return cells
 
 
-def notebook_paths() -> list[Path]:
-    return sorted(NOTEBOOKS.glob("[0-9][0-9]-*.ipynb"))
+def notebook_paths(folder: Path | None = None) -> list[Path]:
+    """The course's notebooks ``NN-name.ipynb`` of ``folder`` (default ``notebooks/``), in order."""
+    return sorted((folder or NOTEBOOKS).glob("[0-9][0-9]-*.ipynb"))
 
 
 def write_copies(notebooks=None, out: Path = OUT) -> list[Path]:

@@ -51,6 +51,8 @@ from pathlib import Path
 import nbformat
 import polib
 
+import student_copies  # the sibling tool (this folder is on sys.path when it runs)
+
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 PACKAGE = ROOT / "src" / "rotations_course"
@@ -214,9 +216,7 @@ def headings(markdown: str) -> list[str]:
 
 def anchor(heading: str) -> str:
     """The anchor JupyterLab and nbconvert give a heading: its text, spaces as ``-``."""
-    text = re.sub(r"\$[^$]*\$", lambda m: m.group(0), heading)
-    text = re.sub(r"[*_`]", "", text)
-    return text.strip().replace(" ", "-")
+    return re.sub(r"[*_`]", "", heading).strip().replace(" ", "-")
 
 
 def template_entries(nb) -> list[polib.POEntry]:
@@ -279,7 +279,7 @@ def _selected(paths: list[Path], selection, name) -> list[Path]:
 
 def notebook_paths(selection=()) -> list[Path]:
     """The notebooks (all, or those whose name starts with one of ``selection``)."""
-    paths = sorted(NOTEBOOKS.glob("[0-9][0-9]-*.ipynb"))
+    paths = student_copies.notebook_paths(NOTEBOOKS)
     return _selected(paths, selection, lambda p: p.name) if selection else paths
 
 
@@ -589,6 +589,12 @@ def anchor_map(nb, po: polib.POFile) -> dict[str, str]:
     return mapping
 
 
+def anchor_maps(lang: str) -> dict[str, dict[str, str]]:
+    """:func:`anchor_map` of every notebook, by its stem (links may lead to any of them)."""
+    return {p.stem: anchor_map(nbformat.read(p, as_version=4), _read(notebook_catalogue(p, lang)))
+            for p in notebook_paths()}
+
+
 def translate_notebook(notebook: Path, lang: str, anchors: dict[str, dict[str, str]]):
     """The notebook in ``lang``: markdown and shown literals replaced, outputs cleared."""
     nb = nbformat.read(notebook, as_version=4)
@@ -626,16 +632,15 @@ def build(lang: str, out: Path, notebooks=(), execute: bool = False, jobs: int =
         If a catalogue is missing, incomplete or stale (the message lists it all).
     """
     paths = notebook_paths(notebooks)
-    problems = [r for r in check(lang) if r.catalogue.parent.parent.parent == NOTEBOOKS
-                and r.catalogue.stem in {p.stem for p in paths}
-                or r.catalogue.parent.parent.parent == PACKAGE]
+    # the package's catalogues, and the chosen notebooks' (not the others')
+    chosen = {notebook_catalogue(p, lang) for p in paths}
+    problems = [r for r in check(lang)
+                if r.catalogue in chosen or r.catalogue.is_relative_to(PACKAGE)]
     if problems:
         raise TranslationError(
             f"the {lang} catalogues do not match the English notebooks:\n"
             + format_reports(problems))
-    anchors = {p.stem: anchor_map(nbformat.read(p, as_version=4),
-                                  _read(notebook_catalogue(p, lang)))
-               for p in notebook_paths()}
+    anchors = anchor_maps(lang)
     out.mkdir(parents=True, exist_ok=True)
     rc = NOTEBOOKS / "matplotlibrc"
     if rc.exists():
@@ -662,7 +667,6 @@ def build(lang: str, out: Path, notebooks=(), execute: bool = False, jobs: int =
 
 
 def main(argv=None) -> int:
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("command", choices=("update", "check", "build"))
     parser.add_argument("notebooks", nargs="*",

@@ -108,7 +108,7 @@ def source_notebooks(source: Path | None = None) -> list[Path]:
     """The notebooks of an edition's folder (default: the English ones), in course order."""
     if source is None or source == NOTEBOOKS:
         return notebook_paths()
-    paths = sorted(source.glob("[0-9][0-9]-*.ipynb"))
+    paths = notebook_paths(source)
     if not paths:
         raise WorkspaceError(f"{source} holds no notebook: the French workspace is made from "
                              "the French notebooks, which `make lab LANG=fr` builds first")

@@ -64,6 +64,7 @@ from ._helpers import (
     expect_close,
     expect_same_rotation,
     expect_symbolic_equal,
+    quiet,
     require_callable,
     require_quaternion,
 )
@@ -81,6 +82,7 @@ __all__ = [
     "expect_close",
     "expect_same_rotation",
     "expect_symbolic_equal",
+    "quiet",
     "require_callable",
     "require_quaternion",
 ]

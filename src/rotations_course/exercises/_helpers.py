@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import warnings
+from contextlib import contextmanager
+
 import numpy as np
 
 from rotations._backend import is_symbolic
@@ -12,6 +15,18 @@ from ..i18n import _
 
 class Mistake(Exception):
     """Raised by an exercise test; its message is the verdict shown to the learner."""
+
+
+@contextmanager
+def quiet(category=RuntimeWarning):
+    """No NumPy floating-point warnings, nor warnings of ``category``, while a learner's code runs.
+
+    The verdict says what went wrong; a warning printed above it would only
+    repeat it (``Warning`` silences every warning, gimbal lock's included).
+    """
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", category)
+        yield
 
 
 def describe_value(value):

@@ -3,9 +3,6 @@ squad's control points."""
 
 from __future__ import annotations
 
-import warnings
-from contextlib import contextmanager
-
 import numpy as np
 
 from rotations.interpolation import angular_distance, nlerp, slerp
@@ -20,18 +17,11 @@ from . import (
     exercise,
     expect_close,
     expect_same_rotation,
+    quiet,
     require_quaternion,
 )
 
 NOTEBOOK = "06-interpolation-slerp"
-
-
-@contextmanager
-def _quiet():
-    """No NumPy warnings while a learner's code runs (the verdict says it all)."""
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        yield
 
 
 def _has_nan(q):
@@ -109,7 +99,7 @@ def _slerp_3d_angle(q, r, t):
 
 def _call_slerp(answer, q, r, t, context, trap=None):
     try:
-        with _quiet():
+        with quiet():
             got = call(answer, q, r, t, what=context)
     except Mistake as m:
         if trap is None:
@@ -237,7 +227,7 @@ def _angle_check(answer):
     )
     for q, r, note in cases:
         context = f"rotation_angle_between({q}, {r}) ({note})"
-        with _quiet():
+        with quiet():
             got = call(answer, q, r, what=context)
         expected = angular_distance(q, r)
         try:
@@ -289,7 +279,7 @@ def _power_solution(q, r, t):
 def _power_check(answer):
     for t in (0.0, 1.0, 0.3, 0.8):
         context = _("power_slerp(q, r, {t:g}) with q = {q}, r = {r}").format(t=t, q=_Q, r=_R)
-        with _quiet():
+        with quiet():
             got = require_quaternion(call(answer, _Q, _R, t, what=context), context)
         expected = slerp(_Q, _R, t)
         if _close_up_to_sign(got, expected):
@@ -387,7 +377,7 @@ def _controls_check(answer):
         context = _("squad_controls(q_prev, q, q_next, {d_prev:g}, {d_next:g}) with "
                     "q_prev = {q_prev}, q = {q}, q_next = {q_next}").format(
             d_prev=d_prev, d_next=d_next, q_prev=_K0, q=_K1, q_next=_K2)
-        with _quiet():
+        with quiet():
             got = call(answer, _K0, _K1, _K2, d_prev, d_next, what=context)
         if not (isinstance(got, tuple) and len(got) == 2):
             raise Mistake(_("{context} should return a pair (a, b), got {value}").format(

@@ -8,9 +8,7 @@
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Mapping
-from contextlib import contextmanager
 
 import numpy as np
 
@@ -21,17 +19,9 @@ from rotations.quaternion import Quaternion
 from rotations.quaternion import same_rotation as _same_rotation
 
 from ..i18n import N_, _
-from . import Mistake, call, describe_value, exercise
+from . import Mistake, call, describe_value, exercise, quiet
 
 NOTEBOOK = "09-why-quaternions"
-
-
-@contextmanager
-def _quiet():
-    """No NumPy or gimbal-lock warnings while a learner's code runs."""
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        yield
 
 
 def _deg(a):
@@ -273,7 +263,7 @@ def _lock_cases():
 def _check_lock(answer):
     for where, R, expected, hint in _lock_cases():
         context = f"is_locked({_(where)})"
-        with _quiet():
+        with quiet(Warning):
             got = call(answer, R.copy(), what=context)
         if not isinstance(got, (bool, np.bool_)):
             raise Mistake(_("{context} should be True or False, got {got}").format(
@@ -327,7 +317,7 @@ def _check_compose(answer):
     for n1, q1, n2, q2, t in _compose_cases():
         context = _("turn_at({first}, then {second}, t = {t})").format(
             first=_(n1), second=_(n2), t=t)
-        with _quiet():
+        with quiet(Warning):
             got = call(answer, q1, q2, t, what=context)
         if not isinstance(got, Quaternion):
             raise Mistake(
@@ -405,7 +395,7 @@ def _check_euler_keys(answer):
         a0, a1 = np.deg2rad(d0), np.deg2rad(d1)
         shown = ", ".join(f"{x:g}°" for x in d0), ", ".join(f"{x:g}°" for x in d1)
         context = f"key_turn([{shown[0]}], [{shown[1]}], t = {t})"
-        with _quiet():
+        with quiet(Warning):
             got = call(answer, a0.copy(), a1.copy(), t, what=context)
         if not isinstance(got, Quaternion):
             raise Mistake(

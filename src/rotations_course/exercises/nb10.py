@@ -2,26 +2,23 @@
 
 from __future__ import annotations
 
-import warnings
-from contextlib import contextmanager
-
 import numpy as np
 
 from rotations.quaternion import Quaternion
 
 from .. import sphere
 from ..i18n import N_, _
-from . import Mistake, call, describe_value, exercise, expect_close, require_quaternion
+from . import (
+    Mistake,
+    call,
+    describe_value,
+    exercise,
+    expect_close,
+    quiet,
+    require_quaternion,
+)
 
 NOTEBOOK = "10-seeing-the-sphere"
-
-
-@contextmanager
-def _quiet():
-    """No NumPy warnings while a learner's code runs (the verdict says it all)."""
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        yield
 
 
 def _point(got, context):
@@ -75,7 +72,7 @@ def _project_solution(q):
 def _project_check(answer):
     for q, note in _PROJECT_CASES:
         context = f"my_project({q}) ({_(note)})"
-        with _quiet():
+        with quiet():
             got = _point(call(answer, q, what=context), context)
         expected = sphere.project(q)
         if np.allclose(got, expected, atol=1e-9):
@@ -137,7 +134,7 @@ def _unproject_solution(p):
 def _unproject_check(answer):
     for p, note in _UNPROJECT_CASES:
         context = f"my_unproject({describe_value(p)}) ({_(note)})"
-        with _quiet():
+        with quiet():
             got = require_quaternion(call(answer, p.copy(), what=context), context)
         expected = sphere.unproject(p)
         if got.allclose(expected, atol=1e-9):
@@ -199,7 +196,7 @@ def _fibre_check(answer):
     for t in _FIBRE_TIMES:
         context = _("fibre_point(a, b, {t:g}) with a = {a}, b = {b}").format(
             t=t, a=describe_value(_A), b=describe_value(_B))
-        with _quiet():
+        with quiet():
             got = require_quaternion(call(answer, _A.copy(), _B.copy(), t,
                                           what=context), context)
         norm = float(got.norm())
@@ -269,7 +266,7 @@ def _short_check(answer):
         d = _dot_of_shadows(p, s)
         context = (f"takes_short_way({describe_value(p)}, {describe_value(s)}) "
                    f"(q·r = {d:.3f})")
-        with _quiet():
+        with quiet():
             got = call(answer, p.copy(), s.copy(), what=context)
         if not isinstance(got, (bool, np.bool_)):
             raise Mistake(_("{context} should be True or False, got {got}").format(
