@@ -62,8 +62,9 @@ help:
 
 # Exactly the locked versions: pip installs the lock (which downgrades or
 # upgrades whatever an older .venv holds), then the course itself, without
-# letting it pull anything else.
-$(STAMP): pyproject.toml $(LOCK)
+# letting it pull anything else.  The install compiles the optional kernel
+# of batch.multiply (setup.py) when a C compiler is present.
+$(STAMP): pyproject.toml setup.py src/rotations/_chamilton.c $(LOCK)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r $(LOCK)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps -e .
@@ -162,3 +163,4 @@ bench: setup
 
 clean:
 	rm -rf $(VENV) build lecture/build lecture/node_modules
+	rm -f src/rotations/_chamilton*.so

@@ -29,20 +29,31 @@ printed for information; the targets at the end are checked with ratios
 only (the ratio of the medians, and the range of the per-repeat ratios).
 The exit status is 0 if every target passes, 1 otherwise.
 
-Where ``batch.multiply``'s time goes (N = 1e6, block 8192 rows, CPU time
-per pass summed over the blocks, on the 2-core AMD EPYC of the course's
-VM, 1 MiB L2 per core; the machine was shared and loaded, so +-15 %): the
-bandwidth reference takes about 5 ms.  The three passes that first touch
-p, q and out cost 2.4-3.4 ms each (memory), the five passes that work in
-cache 1.4-2.3 ms each (about 1.45 ns per complex element: the columns
-``a = p[:, 0:2]`` are strided views, at about twice the cost of a
-contiguous pass), and making the views 0.6 ms.  The 8-pass version (two
-separate conjugates) and the 7-pass one (one conjugate of the whole block
-of q, written into out) measured within the noise of each other; blocks
-of 8k-32k rows within noise too, 2k rows (Python overhead per block) and
-64k rows (out of L2) worse.  Transposing each block to contiguous rows
-costs more than it saves (three extra copies).  numpy-quaternion makes one
-pass in C: it runs at the bandwidth reference.
+``batch.multiply`` runs the optional compiled kernel
+(``src/rotations/_chamilton.c``, one pass over the rows) when it is built,
+and the table then also times its NumPy path (``batch.KERNEL = "NumPy"``)
+as "batch NumPy path", for comparison; the header line says which kernel
+is in use.  The targets are checked on ``batch.multiply`` as installed.
+
+Where the NumPy path's time goes (N = 1e6, block 8192 rows, CPU time per
+pass summed over the blocks, on the 2-core AMD EPYC of the course's VM, 1
+MiB L2 per core; the machine was shared, so +-15 %): the bandwidth
+reference takes 3.4-4.4 ms, the whole path 11-12.5 ms.  Leaving out one
+pass at a time: the pass that first touches q and out costs 2.1 ms, the
+six others 0.9-1.6 ms each, and making the views 0.4 ms.  The passes in
+cache run at about 1.5 ns per complex element on the strided columns
+``a = p[:, 0:2]`` (0.8 ns on contiguous ones), because each strided pass
+moves every cache line of its operands for half of their numbers.  Blocks
+of 4k-64k rows measured within 5 % of each other; 1k rows lose to the
+Python overhead (about 0.5 us per ufunc call), 256k rows and whole arrays
+to the memory bandwidth.  Forms that make the passes contiguous
+cost what they save: ``(a c, a d)`` in one broadcast call with
+``order="F"`` measured within 5 % of the seven passes, and a transposed
+``(2, m)`` copy of a block costs 1.5 ns per row and array (three of them);
+a batched ``np.vecdot``, ``np.matvec`` or ``np.einsum`` over the pairs
+takes 8-40 ns per row, and a BLAS ``zgbmv`` on the diagonal 8-10 ns.  So
+no NumPy form reached 2.5x the bandwidth reference on this machine; one
+pass in C runs at it, as numpy-quaternion does.
 
 Conventions: quaternions are scalar first, ``(w, x, y, z)``; SciPy is fed
 ``q[:, [1, 2, 3, 0]]`` (scalar last), numpy-quaternion is scalar first.
@@ -129,6 +140,15 @@ def bandwidth_reference(n_float64):
     return lambda: np.add(a, b, out=c)
 
 
+def numpy_path(p, q):
+    """``batch.multiply`` by its NumPy path, although the kernel is built."""
+    kernel, batch.KERNEL = batch.KERNEL, "NumPy"
+    try:
+        return batch.multiply(p, q)
+    finally:
+        batch.KERNEL = kernel
+
+
 def candidates(n, rng):
     """``{operation: [(name, callable), ...]}``; the batch entry comes first."""
     p, q = unit_quaternions(rng, n), unit_quaternions(rng, n)
@@ -162,6 +182,8 @@ def candidates(n, rng):
             ("textbook Quaternion", lambda: textbook_p.to_matrix()),
         ],
     }
+    if batch.KERNEL == "C":
+        ops["multiply"].insert(2, ("batch NumPy path", lambda: numpy_path(p, q)))
     matrices = batch.to_matrix(p)
     ops["rotate"].append(
         ("np.matmul (N,3,3) stack", lambda: np.matmul(matrices, v[:, :, None]))
@@ -364,7 +386,8 @@ def main(argv=None):
           f"SciPy {'absent' if Rotation is None else __import__('scipy').__version__}, "
           f"numpy-quaternion "
           f"{'absent (skipped)' if npq is None else npq.__version__}, "
-          f"{os.cpu_count()} CPUs, block = {batch.BLOCK} rows, "
+          f"{os.cpu_count()} CPUs, multiply kernel = {batch.KERNEL}, "
+          f"block = {batch.BLOCK} rows, "
           f"clock = {args.clock}")
     rng = np.random.default_rng(20240601)
     for name in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE"):

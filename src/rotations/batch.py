@@ -37,13 +37,19 @@ shape and the shape received.
 No function normalises its input unless it says so: the rotation formulas
 assume unit quaternions (use :func:`normalize` first).
 
-How it is fast (NumPy only, no compiled code of its own; the figures are
-measured by ``benchmarks/bench.py``):
+How it is fast (the figures are measured by ``benchmarks/bench.py``):
 
-* The Hamilton product uses the Cayley--Dickson form of a quaternion as a
-  pair of complex numbers (see the comment in :func:`multiply`): an
-  ``(N, 4)`` float64 array *is*, in memory, an ``(N, 2)`` complex128 array,
-  and the product needs 8 complex ufunc passes instead of 28 real ones.
+* :func:`multiply` has an optional compiled kernel,
+  ``rotations._chamilton`` (``src/rotations/_chamilton.c``, built at
+  install time when a C compiler is present; :data:`KERNEL` says whether
+  it is used): one pass over the rows, at the speed of memory.  NumPy
+  cannot get there: every ufunc is a separate pass over the data, and the
+  product needs at least six of them.
+* Without the kernel (and everywhere else in this module: NumPy only), the
+  Hamilton product uses the Cayley--Dickson form of a quaternion as a pair
+  of complex numbers (see the comment in :func:`multiply`): an ``(N, 4)``
+  float64 array *is*, in memory, an ``(N, 2)`` complex128 array, and the
+  product needs 7 complex ufunc passes instead of 28 real ones.
 * Long batches are processed in blocks of :data:`BLOCK` rows with
   preallocated temporaries and ``out=`` arguments, so the intermediate
   arrays stay in the CPU cache instead of travelling to main memory.
@@ -63,6 +69,7 @@ import numpy as np
 
 __all__ = [
     "BLOCK",
+    "KERNEL",
     "conjugate",
     "from_matrix",
     "multiply",
@@ -83,6 +90,19 @@ BLOCK = 8192
 
 _F8 = np.float64
 _C16 = np.complex128
+
+try:  # the optional compiled kernel of multiply (src/rotations/_chamilton.c)
+    from . import _chamilton
+except ImportError:  # not built (no C compiler at install time)
+    _chamilton = None
+
+#: Which implementation :func:`multiply` uses on batches: ``"C"`` (the
+#: optional compiled kernel ``rotations._chamilton``, one pass over the
+#: rows, built at install time when a C compiler is present) or ``"NumPy"``
+#: (pairs of complex numbers in blocks, see :func:`multiply`).  Both are
+#: tested against the textbook :class:`rotations.Quaternion` product.
+#: Set it to ``"NumPy"`` to use the NumPy path although the kernel is built.
+KERNEL = "C" if _chamilton is not None else "NumPy"
 _ORDER = "ordered (w, x, y, z)"
 
 # Below this ratio |q0 - q1| / |q0 + q1| the slerp angle is replaced by
@@ -279,8 +299,10 @@ def multiply(p, q, out=None):
     #                        = a c + a d j + b conj(c) j + b conj(d) j j
     #                        = (a c - b conj(d)) + (a d + b conj(c)) j.
     # A row (w, x, y, z) of float64 is, in memory, the pair (a, b) of
-    # complex128, so the product is 8 complex ufunc passes per block.
-    # (Checked against the 16-term textbook product in tests/test_batch.py.)
+    # complex128: the NumPy path (_pair_product) makes seven complex ufunc
+    # passes per block; the compiled kernel, when built, one pass over the
+    # rows with the 16-term textbook product.  (Both are checked against the
+    # textbook Quaternion product in tests/test_batch.py.)
     if n is None:
         a, b = _scalar_pair(p)
         c, d = _scalar_pair(q)
@@ -292,7 +314,32 @@ def multiply(p, q, out=None):
         # Rows of out are written before all rows of p and q are read.
         np.copyto(out, multiply(p, q))
         return out
+    if _chamilton is not None and KERNEL == "C":
+        _compiled_product(p, q, out)
+    else:
+        _pair_product(p, q, out, n)
+    return out
 
+
+def _compiled_product(p, q, out):
+    """:func:`multiply` of batches by the compiled kernel, one pass in C.
+
+    The kernel reads C-contiguous float64 rows: other layouts (views with a
+    step, Fortran order) are copied first, and a non-contiguous ``out`` is
+    written through a contiguous buffer.
+    """
+    target = out if out.flags.c_contiguous else np.empty(out.shape, dtype=_F8)
+    _chamilton.multiply(np.ascontiguousarray(p), np.ascontiguousarray(q), target)
+    if target is not out:
+        np.copyto(out, target)
+
+
+def _pair_product(p, q, out, n):
+    """:func:`multiply` of batches in NumPy: complex pairs, in blocks.
+
+    ``p`` and ``q`` are ``(n, 4)`` or ``(4,)``, ``out`` is ``(n, 4)`` and
+    shares no memory with them.
+    """
     m0 = min(BLOCK, n)
     u_buf = np.empty(m0, dtype=_C16)
     v_buf = np.empty(m0, dtype=_C16)
@@ -334,7 +381,6 @@ def multiply(p, q, out=None):
         add(o1, v, out=o1)         # a d + b conj(c)
         if not direct:
             np.copyto(out[s:e], o_buf[:m])
-    return out
 
 
 def conjugate(q, out=None):

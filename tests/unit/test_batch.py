@@ -22,6 +22,10 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from rotations import Quaternion, batch
 
+# Every test runs with both implementations of batch.multiply (the compiled
+# kernel and the NumPy path): see tests/unit/conftest.py.
+pytestmark = pytest.mark.usefixtures("each_kernel")
+
 SETTINGS = settings(derandomize=True, deadline=None, max_examples=60)
 
 ATOL = 1e-14
@@ -117,6 +121,51 @@ def test_cayley_dickson_identity_matches_textbook_product():
     expected = (textbook(p) * textbook(q)).as_array()
     np.testing.assert_allclose(pair, expected, atol=1e-13)
     np.testing.assert_allclose(batch.multiply(p, q), expected, atol=1e-13)
+
+
+def test_kernel_setting_chooses_the_implementation(each_kernel, monkeypatch):
+    """batch.KERNEL decides which path multiply takes (a spy on the kernel)."""
+    calls = []
+
+    class Spy:
+        @staticmethod
+        def multiply(p, q, out):
+            calls.append(p.shape)
+            return real.multiply(p, q, out)
+
+    real = batch._chamilton
+    monkeypatch.setattr(batch, "_chamilton", Spy if real is not None else None)
+    rng = np.random.default_rng(3)
+    p, q = rng.normal(size=(7, 4)), rng.normal(size=(7, 4))
+    result = batch.multiply(p, q)
+    assert calls == ([(7, 4)] if each_kernel == "C" else [])
+    np.testing.assert_allclose(result, (textbook(p) * textbook(q)).as_array(), atol=ATOL)
+
+
+@pytest.mark.skipif(batch._chamilton is None, reason="the compiled kernel is not built")
+@pytest.mark.parametrize("args, message", [
+    ((np.ones((2, 4), np.float32), np.ones((2, 4)), np.empty((2, 4))),
+     "p must hold float64 numbers (format 'd'), got format 'f'"),
+    ((np.ones((2, 4)), np.ones(6), np.empty((2, 4))),
+     "q must hold whole quaternions (4 numbers each), got 6 numbers"),
+    ((np.ones((3, 4)), np.ones((2, 4)), np.empty((2, 4))),
+     "p and q must have the rows of out (2) or be a single quaternion, got 3 and 2 rows"),
+])
+def test_compiled_kernel_refuses_what_it_cannot_read(args, message):
+    """The kernel checks its buffers itself: no read past an array."""
+    with pytest.raises(ValueError) as info:
+        batch._chamilton.multiply(*args)
+    assert str(info.value) == message
+
+
+@pytest.mark.skipif(batch._chamilton is None, reason="the compiled kernel is not built")
+def test_compiled_kernel_refuses_a_read_only_out_and_a_non_contiguous_one():
+    out = np.empty((2, 4))
+    out.flags.writeable = False
+    with pytest.raises(ValueError, match="read-only"):
+        batch._chamilton.multiply(np.ones((2, 4)), np.ones((2, 4)), out)
+    with pytest.raises(ValueError, match="not C-contiguous"):
+        batch._chamilton.multiply(np.ones((2, 4)), np.ones((2, 4)), np.empty((2, 8))[:, :4])
 
 
 @pytest.mark.parametrize(
