@@ -38,7 +38,7 @@ is in use.  The targets are checked on ``batch.multiply`` as installed.
 Where the NumPy path's time goes (N = 1e6, block 8192 rows, CPU time per
 pass summed over the blocks, on the 2-core AMD EPYC of the course's VM, 1
 MiB L2 per core; the machine was shared, so +-15 %): the bandwidth
-reference takes 3.4-4.4 ms, the whole path 11-12.5 ms.  Leaving out one
+reference takes 3.4-4.4 ms, the whole path 11-13 ms.  Leaving out one
 pass at a time: the pass that first touches q and out costs 2.1 ms, the
 six others 0.9-1.6 ms each, and making the views 0.4 ms.  The passes in
 cache run at about 1.5 ns per complex element on the strided columns

@@ -1,7 +1,8 @@
 """Shared pytest configuration of the course's tests.
 
-Besides the hypothesis profile, the fixtures of the slide, student-copy and
-browser tests.  The browser tests drive Debian's chromium (``apt-get install
+Besides the hypothesis profile, a fixture that runs a test on both
+implementations of ``batch.multiply`` (``each_kernel``), and the fixtures of
+the slide, student-copy and browser tests.  The browser tests drive Debian's chromium (``apt-get install
 chromium``) through playwright from PyPI, with no browser download.  Without
 a chromium (or without playwright) they are skipped with a message naming
 what to install; with ``ROTATIONS_REQUIRE_BROWSER=1`` in the environment (CI
@@ -22,6 +23,33 @@ from hypothesis import settings
 # judged on its assertions, never on how long one example took.
 settings.register_profile("course", deadline=None)
 settings.load_profile("course")
+
+# -- the two implementations of batch.multiply --------------------------------
+
+KERNEL_VARIABLE = "ROTATIONS_REQUIRE_KERNEL"
+
+
+@pytest.fixture(params=["C", "NumPy"])
+def each_kernel(request, monkeypatch):
+    """Run a test once with each implementation of ``batch.multiply``.
+
+    "C" is the optional compiled kernel (``rotations._chamilton``): where it
+    is not built the test is skipped, or fails with
+    ``ROTATIONS_REQUIRE_KERNEL=1`` in the environment (CI sets it in
+    ``.ci/run``: its machines have a C compiler).
+    """
+    from rotations import batch
+
+    if request.param == "C" and batch._chamilton is None:
+        reason = ("the compiled kernel rotations._chamilton is not built (no C "
+                  "compiler when `make setup` ran?): install gcc, then `make setup`")
+        if os.environ.get(KERNEL_VARIABLE, "").strip() not in ("", "0", "false", "no"):
+            pytest.fail(f"{reason} ({KERNEL_VARIABLE} is set, so this is a failure)",
+                        pytrace=False)
+        pytest.skip(reason)
+    monkeypatch.setattr(batch, "KERNEL", request.param)
+    return request.param
+
 
 # -- slides, student copies, browser ------------------------------------------
 

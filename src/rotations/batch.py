@@ -42,9 +42,9 @@ How it is fast (the figures are measured by ``benchmarks/bench.py``):
 * :func:`multiply` has an optional compiled kernel,
   ``rotations._chamilton`` (``src/rotations/_chamilton.c``, built at
   install time when a C compiler is present; :data:`KERNEL` says whether
-  it is used): one pass over the rows, at the speed of memory.  NumPy
-  cannot get there: every ufunc is a separate pass over the data, and the
-  product needs at least six of them.
+  it is used): one pass over the rows, at the speed of memory.  No NumPy
+  form measured came near it (about three times slower: every ufunc is a
+  separate pass over the data, and the product needs at least six).
 * Without the kernel (and everywhere else in this module: NumPy only), the
   Hamilton product uses the Cayley--Dickson form of a quaternion as a pair
   of complex numbers (see the comment in :func:`multiply`): an ``(N, 4)``
@@ -103,6 +103,7 @@ except ImportError:  # not built (no C compiler at install time)
 #: tested against the textbook :class:`rotations.Quaternion` product.
 #: Set it to ``"NumPy"`` to use the NumPy path although the kernel is built.
 KERNEL = "C" if _chamilton is not None else "NumPy"
+
 _ORDER = "ordered (w, x, y, z)"
 
 # Below this ratio |q0 - q1| / |q0 + q1| the slerp angle is replaced by
@@ -266,7 +267,9 @@ def multiply(p, q, out=None):
     Notes
     -----
     Not normalised (the product of unit quaternions is a unit quaternion up
-    to rounding).  NaN entries give NaN rows.
+    to rounding).  NaN entries give NaN rows.  Batches go through the
+    compiled kernel when it is built (:data:`KERNEL` is ``"C"``), otherwise
+    through the NumPy path; the two agree to rounding (a few 1e-16).
 
     Examples
     --------
@@ -302,7 +305,7 @@ def multiply(p, q, out=None):
     # complex128: the NumPy path (_pair_product) makes seven complex ufunc
     # passes per block; the compiled kernel, when built, one pass over the
     # rows with the 16-term textbook product.  (Both are checked against the
-    # textbook Quaternion product in tests/test_batch.py.)
+    # textbook Quaternion product in tests/unit/test_batch.py.)
     if n is None:
         a, b = _scalar_pair(p)
         c, d = _scalar_pair(q)

@@ -23,7 +23,7 @@ from scipy.spatial.transform import Rotation, Slerp
 from rotations import Quaternion, batch
 
 # Every test runs with both implementations of batch.multiply (the compiled
-# kernel and the NumPy path): see tests/unit/conftest.py.
+# kernel and the NumPy path): see each_kernel in tests/conftest.py.
 pytestmark = pytest.mark.usefixtures("each_kernel")
 
 SETTINGS = settings(derandomize=True, deadline=None, max_examples=60)

@@ -14,7 +14,7 @@ from scipy.spatial.transform import Rotation
 from rotations import Quaternion, batch, slerp
 
 # Every test runs with both implementations of batch.multiply (the compiled
-# kernel and the NumPy path): see tests/unit/conftest.py.
+# kernel and the NumPy path): see each_kernel in tests/conftest.py.
 pytestmark = pytest.mark.usefixtures("each_kernel")
 
 QUARTER_Z = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
