@@ -2,12 +2,12 @@
 
 Besides the hypothesis profile, a fixture that runs a test on both
 implementations of ``batch.multiply`` (``each_kernel``), and the fixtures of
-the slide, student-copy and browser tests.  The browser tests drive Debian's chromium (``apt-get install
-chromium``) through playwright from PyPI, with no browser download.  Without
-a chromium (or without playwright) they are skipped with a message naming
-what to install; with ``ROTATIONS_REQUIRE_BROWSER=1`` in the environment (CI
-sets it in ``.ci/run``) every such skip is a failure instead, so CI always
-runs them.
+the slide, student-copy and browser tests.  The browser tests drive Debian's
+chromium (``apt-get install chromium``) through playwright from PyPI, with
+no browser download.  Without a chromium (or without playwright) they are
+skipped with a message naming what to install; with
+``ROTATIONS_REQUIRE_BROWSER=1`` in the environment (CI sets it in
+``.ci/run``) every such skip is a failure instead, so CI always runs them.
 """
 
 from __future__ import annotations
