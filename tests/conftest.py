@@ -41,12 +41,9 @@ def each_kernel(request, monkeypatch):
     from rotations import batch
 
     if request.param == "C" and batch._chamilton is None:
-        reason = ("the compiled kernel rotations._chamilton is not built (no C "
-                  "compiler when `make setup` ran?): install gcc, then `make setup`")
-        if os.environ.get(KERNEL_VARIABLE, "").strip() not in ("", "0", "false", "no"):
-            pytest.fail(f"{reason} ({KERNEL_VARIABLE} is set, so this is a failure)",
-                        pytrace=False)
-        pytest.skip(reason)
+        skip_or_fail("the compiled kernel rotations._chamilton is not built (no C "
+                     "compiler when `make setup` ran?): install gcc, then `make setup`",
+                     KERNEL_VARIABLE)
     monkeypatch.setattr(batch, "KERNEL", request.param)
     return request.param
 
@@ -61,14 +58,10 @@ if str(TOOLS) not in sys.path:
 REQUIRE_VARIABLE = "ROTATIONS_REQUIRE_BROWSER"
 
 
-def browser_required() -> bool:
-    return os.environ.get(REQUIRE_VARIABLE, "").strip() not in ("", "0", "false", "no")
-
-
-def skip_or_fail(reason: str):
-    """Skip the test, or fail it when the environment requires the browser tests."""
-    if browser_required():
-        pytest.fail(f"{reason} ({REQUIRE_VARIABLE} is set, so this is a failure)", pytrace=False)
+def skip_or_fail(reason: str, variable: str = REQUIRE_VARIABLE):
+    """Skip the test, or fail it when ``variable`` is set (the browser tests' by default)."""
+    if os.environ.get(variable, "").strip() not in ("", "0", "false", "no"):
+        pytest.fail(f"{reason} ({variable} is set, so this is a failure)", pytrace=False)
     pytest.skip(reason)
 
 
@@ -153,9 +146,10 @@ EDITIONS = [
             ROOT / "build" / "student-fr", "make slides LANG=fr"),
 ]
 COURSE_NOTEBOOKS = sorted((ROOT / "notebooks").glob("[0-9][0-9]-*.ipynb"))
-#: (edition, English notebook) for every deck, with ids like ``fr-03-complex-numbers``.
-EDITION_NOTEBOOKS = [pytest.param(e, nb, id=f"{e.lang}-{nb.stem}")
-                     for e in EDITIONS for nb in COURSE_NOTEBOOKS]
-#: The same pairs as plain tuples, for a parametrized fixture (with their ids).
+#: (edition, English notebook) for every deck, as plain tuples (for a
+#: parametrized fixture), with ids like ``fr-03-complex-numbers``.
 EDITION_PAIRS = [(e, nb) for e in EDITIONS for nb in COURSE_NOTEBOOKS]
 EDITION_IDS = [f"{e.lang}-{nb.stem}" for e, nb in EDITION_PAIRS]
+#: The same pairs as ``pytest.param`` (for ``parametrize``).
+EDITION_NOTEBOOKS = [pytest.param(*pair, id=i) for pair, i in zip(EDITION_PAIRS, EDITION_IDS,
+                                                                  strict=True)]

@@ -428,7 +428,7 @@ def test_index_links_every_deck_in_course_order(edition):
         assert title and html.escape(title) in text
     # each index leads to the other edition's
     other = "fr/index.html" if edition.lang == "en" else "../index.html"
-    if edition.lang == "fr" or (ROOT / "lecture" / "build" / "fr" / "index.html").exists():
+    if edition.lang == "fr" or (EDITIONS[1].decks / "index.html").exists():
         assert other in resources(index).links
 
 

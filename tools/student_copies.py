@@ -263,6 +263,13 @@ def notebook_paths(folder: Path | None = None) -> list[Path]:
     return sorted((folder or NOTEBOOKS).glob("[0-9][0-9]-*.ipynb"))
 
 
+def copy_matplotlibrc(folder: Path) -> None:
+    """Copy the course's ``notebooks/matplotlibrc`` into ``folder`` (where kernels start)."""
+    rc = NOTEBOOKS / "matplotlibrc"
+    if rc.exists():
+        shutil.copy2(rc, folder / "matplotlibrc")
+
+
 def write_copies(notebooks=None, out: Path = OUT) -> list[Path]:
     """Write the student copies (and matplotlibrc) into ``out``; return their paths."""
     notebooks = [Path(p) for p in notebooks] if notebooks else notebook_paths()
@@ -271,9 +278,7 @@ def write_copies(notebooks=None, out: Path = OUT) -> list[Path]:
         nb = nbformat.read(path, as_version=4)
         copies.append((path.name, student_copy(nb, path.name)))
     out.mkdir(parents=True, exist_ok=True)
-    rc = NOTEBOOKS / "matplotlibrc"
-    if rc.exists():
-        shutil.copy2(rc, out / "matplotlibrc")
+    copy_matplotlibrc(out)
     written = []
     for name, nb in copies:
         nbformat.write(nb, out / name)

@@ -51,7 +51,8 @@ from pathlib import Path
 import nbformat
 import polib
 
-import student_copies  # the sibling tool (this folder is on sys.path when it runs)
+import student_copies  # the sibling tools (this folder is on sys.path when it runs)
+from kernel_runner import NotebookFailed
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
@@ -500,25 +501,30 @@ def check(lang: str, selection=()) -> list[Report]:
         check_entries(template_entries(nbformat.read(notebook, as_version=4)), _read(path),
                       report, "notebook")
         reports.append(report)
+    catalogues = []  # (path, catalogue or None) of every selected module, read once
     for module in selected_modules(selection):
+        path = package_catalogue(module, lang)
+        po = _read(path)
+        catalogues.append((path, po))
         messages = package_messages(module)
         if not messages:
             continue
-        path = package_catalogue(module, lang)
         report = Report(path)
         check_entries([polib.POEntry(msgid=m, msgstr="") for m, _ in messages],
-                      _read(path), report, "package")
+                      po, report, "package")
         reports.append(report)
-    _check_consistency(lang, selection, reports)
+    _check_consistency(catalogues, reports)
     return [r for r in reports if r.problems]
 
 
-def _check_consistency(lang: str, selection, reports: list[Report]) -> None:
-    """A package message is one entry at run time: two modules must translate it alike."""
+def _check_consistency(catalogues, reports: list[Report]) -> None:
+    """A package message is one entry at run time: two modules must translate it alike.
+
+    ``catalogues`` lists ``(path, catalogue or None)`` of the package's modules.
+    """
     seen: dict[str, tuple[str, Path]] = {}
-    for module in selected_modules(selection):
-        path = package_catalogue(module, lang)
-        for entry in (_read(path) or []):
+    for path, po in catalogues:
+        for entry in (po or []):
             if not entry.msgstr or entry.obsolete:
                 continue
             first = seen.setdefault(entry.msgid, (entry.msgstr, path))
@@ -642,9 +648,7 @@ def build(lang: str, out: Path, notebooks=(), execute: bool = False, jobs: int =
             + format_reports(problems))
     anchors = anchor_maps(lang)
     out.mkdir(parents=True, exist_ok=True)
-    rc = NOTEBOOKS / "matplotlibrc"
-    if rc.exists():
-        (out / rc.name).write_bytes(rc.read_bytes())
+    student_copies.copy_matplotlibrc(out)
 
     def one(path: Path) -> Path:
         nb = translate_notebook(path, lang, anchors)
@@ -699,11 +703,9 @@ def main(argv=None) -> int:
     except TranslationError as err:
         print(f"translate: {err}", file=sys.stderr)
         return 1
-    except Exception as err:  # a French notebook failed to run: kernel_runner names the cell
-        if type(err).__name__ in ("CellError", "NotebookTimeout", "NotebookFailed"):
-            print(f"translate: {err}", file=sys.stderr)
-            return 1
-        raise
+    except NotebookFailed as err:  # a French notebook failed to run: the message names the cell
+        print(f"translate: {err}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -32,14 +32,19 @@ import argparse
 import datetime
 import hashlib
 import json
-import shutil
 import sys
 from pathlib import Path
 
 import nbformat
 from nbformat.sign import NotebookNotary
 
-from student_copies import NOTEBOOKS, StubError, notebook_paths, student_copy
+from student_copies import (
+    NOTEBOOKS,
+    StubError,
+    copy_matplotlibrc,
+    notebook_paths,
+    student_copy,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 WORKSPACE = ROOT / "workspace"
@@ -137,9 +142,7 @@ def update(out: Path = WORKSPACE, today: datetime.date | None = None,
     today = today or datetime.date.today()
     notary = notary or NotebookNotary()
     out.mkdir(parents=True, exist_ok=True)
-    rc = NOTEBOOKS / "matplotlibrc"  # the course's, not the learner's: kept current
-    if rc.exists():
-        shutil.copy2(rc, out / "matplotlibrc")
+    copy_matplotlibrc(out)  # the course's, not the learner's: kept current
     added, stale = [], []
     sources = [(path, nbformat.read(path, as_version=4)) for path in source_notebooks(source)]
     missing = [(path, nb) for path, nb in sources if not (out / path.name).exists()]
